@@ -1,0 +1,16 @@
+#pragma once
+// Runs fn(i) for i in [0, n) on `threads` threads (dynamic scheduling: trials differ in length).
+// Each call writes only its own result slot, so the outcome never depends on the thread count
+// or the order in which work is picked up. The first exception thrown is rethrown after every
+// thread has stopped.
+#include <cstddef>
+#include <functional>
+
+namespace forage {
+
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
+
+// The thread count to use when the user did not say: every core.
+int default_thread_count();
+
+}  // namespace forage

@@ -1,0 +1,8 @@
+# The command line. Each subcommand lives in its own cmd_*.cpp and is listed in commands.cpp.
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_library(forage_cli_lib ${cli_sources})
+target_include_directories(forage_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(forage_cli_lib PUBLIC forage_algorithms forage_common CLI11::CLI11
+  nlohmann_json::nlohmann_json)
+add_executable(forage main.cpp)
+target_link_libraries(forage PRIVATE forage_cli_lib)

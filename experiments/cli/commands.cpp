@@ -1,0 +1,40 @@
+#include "experiments/cli/commands.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "common/error.hpp"
+
+namespace forage::cli {
+
+int run_command_line(int argc, char** argv) {
+  CLI::App app{"forage: a benchmark suite for swarm-robot foraging algorithms (CPFA, DDSA, NeatFA)",
+               "forage"};
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print help for every subcommand");
+  add_run_command(app);
+  add_bench_command(app);
+  add_compare_command(app);
+  add_neat_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "forage: error: %s\n", e.what());
+    return 2;
+  } catch (const UserError& e) {
+    std::fprintf(stderr, "forage: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "forage: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace forage::cli
