@@ -27,7 +27,8 @@ if(FORAGE_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 
-add_compile_options(-Wall -Wextra)
+# No fused multiply-add contraction: results must not depend on the vector width.
+add_compile_options(-Wall -Wextra -ffp-contract=off)
 if(FORAGE_NATIVE)
   add_compile_options(-march=native)
 endif()

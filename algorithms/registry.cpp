@@ -1,1 +1,36 @@
-// placeholder, replaced with the registry
+#include "algorithms/registry.hpp"
+
+#include "algorithms/random/random_walk.hpp"
+#include "common/error.hpp"
+
+namespace forage {
+
+namespace {
+// One line per algorithm.
+const AlgorithmEntry kAlgorithms[] = {
+    {"random", "correlated random walk that homes when holding a seed (the baseline)",
+     make_random_walk},
+};
+}  // namespace
+
+std::span<const AlgorithmEntry> algorithm_entries() { return kAlgorithms; }
+
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> names;
+  for (const auto& e : kAlgorithms) names.emplace_back(e.name);
+  return names;
+}
+
+std::shared_ptr<const Algorithm> make_algorithm(const std::string& name, Settings settings,
+                                                const WorldConfig& world) {
+  for (const auto& e : kAlgorithms) {
+    if (name == e.name) {
+      auto algorithm = e.make(settings, world);
+      settings.finish(name);
+      return algorithm;
+    }
+  }
+  fail("unknown algorithm '{}' (expected one of: {})", name, fmt::join(algorithm_names(), ", "));
+}
+
+}  // namespace forage

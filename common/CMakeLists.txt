@@ -2,6 +2,7 @@ add_library(forage_common
   atomic_file.cpp
   parallel.cpp
   progress.cpp
+  settings.cpp
   toml_reader.cpp
 )
 target_include_directories(forage_common PUBLIC ${PROJECT_SOURCE_DIR})

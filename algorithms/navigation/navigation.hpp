@@ -1,0 +1,58 @@
+#pragma once
+// Waypoint navigation for robots that know their pose (SPEC 3, shared by CPFA and DDSA): turn in
+// place until the heading is within a tolerance of the bearing to the target, then drive
+// straight; the target counts as reached within a tolerance. Obstacle avoidance runs every
+// tick: an obstacle seen within the avoidance angle of straight ahead, and nearer than the
+// target, interrupts the move: turn away from it, drive a short way, then head for the target
+// again. Walls beyond the target are not in the way, so targets near a wall stay reachable.
+#include "arena/config.hpp"
+#include "arena/geometry.hpp"
+#include "arena/observation.hpp"
+
+namespace forage {
+
+struct NavigationParams {
+  double drive_speed_mps = 0.16;
+  double turn_speed_mps = 0.08;      // each wheel, opposite signs
+  double heading_tolerance_rad = 0.1;
+  double arrival_tolerance_m = 0.05;
+  double avoid_angle_rad = 37.5 * kPi / 180.0;
+  double avoid_distance_m = 0.08;
+  double area_half_m = 4.915;        // targets outside the square are deflected (see below)
+};
+
+// The defaults above, with speeds and the area taken from the world.
+NavigationParams navigation_params_for(const WorldConfig& world);
+
+class Navigator {
+ public:
+  Navigator() = default;
+  explicit Navigator(const NavigationParams& params) : p_(&params) {}
+
+  // Heads for `target`. A target outside the foraging area is replaced by a point at the same
+  // distance reached after turning 37.5 degrees to the right, repeated until it lies inside.
+  void go_to(Vec2 target, const RobotObservation& o);
+  // Turns in place to an absolute heading, then reports arrival.
+  void turn_to(double heading_rad);
+  void stop() { mode_ = Mode::idle; }
+
+  // The command for this tick; after it, arrived() says whether the move is complete.
+  RobotCommand step(const RobotObservation& o);
+  bool arrived() const { return mode_ == Mode::idle; }
+  Vec2 target() const { return target_; }
+  bool avoiding() const { return mode_ == Mode::avoid_turn || mode_ == Mode::avoid_drive; }
+
+ private:
+  enum class Mode { idle, go, turn, avoid_turn, avoid_drive };
+  RobotCommand turn_toward(double heading_error) const;
+  bool obstacle_in_the_way(const RobotObservation& o, bool toward_target) const;
+  RobotCommand start_avoiding(const RobotObservation& o);
+
+  const NavigationParams* p_ = nullptr;
+  Mode mode_ = Mode::idle;
+  Vec2 target_;
+  double heading_goal_ = 0.0;
+  Vec2 avoid_start_;
+};
+
+}  // namespace forage

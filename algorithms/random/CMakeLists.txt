@@ -1,0 +1,2 @@
+add_library(forage_algo_random random_walk.cpp)
+target_link_libraries(forage_algo_random PUBLIC forage_arena forage_algo_navigation)

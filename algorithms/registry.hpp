@@ -1,0 +1,30 @@
+#pragma once
+// The algorithm registry: a name -> a factory. Adding an algorithm is one folder under
+// algorithms/ and one line in registry.cpp (docs/adding-an-algorithm.md).
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "arena/config.hpp"
+#include "arena/controller.hpp"
+#include "common/settings.hpp"
+
+namespace forage {
+
+struct AlgorithmEntry {
+  const char* name;
+  const char* summary;
+  // Builds the algorithm from its settings; takes the keys it knows (Settings::finish is called
+  // by make_algorithm afterwards).
+  std::shared_ptr<const Algorithm> (*make)(Settings& settings, const WorldConfig& world);
+};
+
+std::span<const AlgorithmEntry> algorithm_entries();
+std::vector<std::string> algorithm_names();
+
+// Unknown names and unknown or invalid settings are UserErrors.
+std::shared_ptr<const Algorithm> make_algorithm(const std::string& name, Settings settings,
+                                                const WorldConfig& world);
+
+}  // namespace forage

@@ -1,0 +1,127 @@
+#include "arena/config.hpp"
+
+#include <cmath>
+
+#include "common/error.hpp"
+#include "common/toml_reader.hpp"
+
+namespace forage {
+
+int Distribution::seed_count() const {
+  int n = 0;
+  for (const auto& g : clusters) n += g.side * g.side * g.count;
+  return n;
+}
+
+std::vector<Distribution> standard_distributions() {
+  return {
+      {"random", {{1, 256}}},
+      {"semi-clustered", {{8, 1}, {4, 4}, {2, 16}, {1, 64}}},
+      {"clustered", {{8, 4}}},
+  };
+}
+
+int64_t WorldConfig::max_ticks() const {
+  return static_cast<int64_t>(std::llround(duration_s * ticks_per_second));
+}
+
+const Distribution& WorldConfig::distribution(const std::string& name) const {
+  for (const auto& d : distributions) {
+    if (d.name == name) return d;
+  }
+  fail("unknown distribution '{}' (expected one of: {})", name,
+       fmt::join(distribution_names(), ", "));
+}
+
+std::vector<std::string> WorldConfig::distribution_names() const {
+  std::vector<std::string> names;
+  for (const auto& d : distributions) names.push_back(d.name);
+  return names;
+}
+
+namespace {
+
+void read_distributions(TomlReader& world, WorldConfig& config) {
+  for (TomlReader& t : world.tables("distributions")) {
+    Distribution d;
+    if (!t.get("name", d.name) || d.name.empty()) t.error("name", "a distribution needs a name");
+    std::vector<int> sides, counts;
+    if (!t.get("cluster_sides", sides, 1, 1000)) t.error("cluster_sides", "missing");
+    if (!t.get("cluster_counts", counts, 0, 10'000'000)) t.error("cluster_counts", "missing");
+    if (sides.size() != counts.size() || sides.empty()) {
+      t.error("cluster_counts", "must have one entry per cluster side");
+    }
+    for (std::size_t i = 0; i < sides.size(); ++i) d.clusters.push_back({sides[i], counts[i]});
+    t.finish();
+    bool replaced = false;
+    for (auto& existing : config.distributions) {
+      if (existing.name == d.name) {
+        existing = d;
+        replaced = true;
+      }
+    }
+    if (!replaced) config.distributions.push_back(d);
+  }
+}
+
+}  // namespace
+
+void read_world_config(TomlReader& w, WorldConfig& c) {
+  w.get("arena_half_m", c.arena_half_m, 0.5, 1000.0);
+  w.get("nest_radius_m", c.nest_radius_m, 0.01, 100.0);
+  w.get("light_height_m", c.light_height_m, 0.0, 100.0);
+  w.get("ticks_per_second", c.ticks_per_second, 1, 1000);
+  w.get("duration_s", c.duration_s, 1.0 / 16, 7 * 86400.0);
+  w.get("end_when_all_delivered", c.end_when_all_delivered);
+  w.get("robot_radius_m", c.robot_radius_m, 0.005, 1.0);
+  w.get("wheel_separation_m", c.wheel_separation_m, 0.01, 2.0);
+  w.get("max_wheel_speed_mps", c.max_wheel_speed_mps, 0.001, 10.0);
+  w.get("start_half_m", c.start_half_m, 0.05, 1000.0);
+  w.get("seed_radius_m", c.seed_radius_m, 0.001, 1.0);
+  w.get("pickup_radius_m", c.pickup_radius_m, 0.001, 2.0);
+  w.get("cluster_spacing_m", c.cluster_spacing_m, 0.001, 10.0);
+  w.get("seed_bound_m", c.seed_bound_m, 0.1, 1000.0);
+  w.get("seed_separation_m", c.seed_separation_m, 0.0, 10.0);
+  w.get("nest_clearance_m", c.nest_clearance_m, 0.0, 100.0);
+  w.get("placement_attempts", c.placement_attempts, 1, 10'000'000);
+  w.get("range_reach_m", c.range_reach_m, 0.001, 10.0);
+  w.get("pheromone_sense_radius_m", c.pheromone_sense_radius_m, 0.0, 10.0);
+  w.get("pheromone_lay_clearance_m", c.pheromone_lay_clearance_m, 0.0, 10.0);
+  w.get("pheromone_decay_per_s", c.pheromone_decay_per_s, 0.0, 1000.0);
+  w.get("pheromone_min_weight", c.pheromone_min_weight, 1e-12, 0.999);
+  w.get("box2d_velocity_iterations", c.box2d_velocity_iterations, 1, 100);
+  w.get("box2d_position_iterations", c.box2d_position_iterations, 1, 100);
+  read_distributions(w, c);
+  w.finish();
+  validate_world_config(c, w.source());
+}
+
+void validate_world_config(const WorldConfig& c, const std::string& source) {
+  auto bad = [&](std::string_view what) { fail("{}: world: {}", source, what); };
+  if (c.nest_radius_m >= c.arena_half_m) bad("nest_radius_m must be smaller than arena_half_m");
+  if (c.seed_bound_m > c.arena_half_m) bad("seed_bound_m must not exceed arena_half_m");
+  if (c.start_half_m + c.robot_radius_m > c.arena_half_m) {
+    bad("the start square (start_half_m + robot_radius_m) must lie inside the arena");
+  }
+  if (c.robot_radius_m * 4 > c.arena_half_m) bad("robot_radius_m is too large for the arena");
+  // The kinematic engine resolves contacts once per tick: a robot may not move more than its
+  // radius in one tick, or it could pass through another.
+  if (c.max_wheel_speed_mps / c.ticks_per_second > 0.5 * c.robot_radius_m) {
+    bad("max_wheel_speed_mps / ticks_per_second must be at most half robot_radius_m");
+  }
+  if (c.duration_s * c.ticks_per_second > 1e9) bad("duration_s x ticks_per_second is too large");
+  for (const auto& d : c.distributions) {
+    if (d.seed_count() > 10'000'000) bad("distribution '" + d.name + "' has too many seeds");
+  }
+}
+
+WorldConfig load_world_config(const std::string& path) {
+  TomlReader root = TomlReader::from_file(path);
+  WorldConfig config;
+  TomlReader world = root.table("world");
+  read_world_config(world, config);
+  root.finish();
+  return config;
+}
+
+}  // namespace forage

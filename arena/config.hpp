@@ -1,0 +1,76 @@
+#pragma once
+// The world's constants (SPEC 1), one struct with the SPEC's values as defaults. Every number
+// the simulation uses lives here, so that a TOML file can change any of them.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace forage {
+
+class TomlReader;
+
+// `count` square clusters of side x side seeds (side 1 = single seeds).
+struct ClusterGroup {
+  int side = 1;
+  int count = 0;
+};
+
+struct Distribution {
+  std::string name;
+  std::vector<ClusterGroup> clusters;  // placed in the listed order (largest first)
+  int seed_count() const;
+};
+
+// The three distributions of SPEC 1: random, semi-clustered (power law) and clustered.
+std::vector<Distribution> standard_distributions();
+
+struct WorldConfig {
+  // Arena and nest.
+  double arena_half_m = 5.0;  // walls at x, y = +/-arena_half_m
+  double nest_radius_m = 0.25;
+  double light_height_m = 0.5;
+  // Clock.
+  int ticks_per_second = 16;
+  double duration_s = 1800.0;
+  bool end_when_all_delivered = true;
+  // Robots.
+  double robot_radius_m = 0.085;
+  double wheel_separation_m = 0.14;
+  double max_wheel_speed_mps = 0.16;
+  double start_half_m = 1.0;  // start square [-h, h]^2, enlarged only if the swarm cannot fit
+  // Seeds.
+  double seed_radius_m = 0.05;
+  double pickup_radius_m = 0.09;
+  double cluster_spacing_m = 0.15;
+  double seed_bound_m = 4.9;
+  double seed_separation_m = 0.10;
+  double nest_clearance_m = 0.30;
+  int placement_attempts = 10000;  // per cluster, before the layout is declared impossible
+  // Sensors.
+  double range_reach_m = 0.10;
+  double pheromone_sense_radius_m = 0.10;  // NeatFA input 15: 2R
+  double pheromone_lay_clearance_m = 0.05;  // NeatFA lays only if none within R
+  // Pheromones.
+  double pheromone_decay_per_s = 0.0382;
+  double pheromone_min_weight = 0.001;
+  // Physics (box2d engine).
+  int box2d_velocity_iterations = 6;
+  int box2d_position_iterations = 2;
+
+  std::vector<Distribution> distributions = standard_distributions();
+
+  double dt_s() const { return 1.0 / ticks_per_second; }
+  int64_t max_ticks() const;
+  // The named distribution; an unknown name is a UserError listing the known ones.
+  const Distribution& distribution(const std::string& name) const;
+  std::vector<std::string> distribution_names() const;
+};
+
+// Reads the keys of a [world] table over the defaults in `config`, validating each, and checks
+// the result for consistency (a nest larger than the arena, say).
+void read_world_config(TomlReader& table, WorldConfig& config);
+// Loads a world configuration file: a [world] table (every key optional) and nothing else.
+WorldConfig load_world_config(const std::string& path);
+void validate_world_config(const WorldConfig& config, const std::string& source);
+
+}  // namespace forage

@@ -1,0 +1,71 @@
+#pragma once
+// What a robot senses (SPEC 2) and what it may do. The arena computes only the sensor groups a
+// controller asks for.
+#include <array>
+#include <cstdint>
+#include <limits>
+
+#include "arena/geometry.hpp"
+
+namespace forage {
+
+// Sensor groups, as bit flags.
+enum SensorGroup : unsigned {
+  kSenseLight = 1u << 0,      // inputs 1-4
+  kSenseRange = 1u << 1,      // inputs 5-8, and the nearest obstacle
+  kSenseCompass = 1u << 2,    // inputs 9-12
+  kSenseHolding = 1u << 3,    // input 13
+  kSenseSeedHere = 1u << 4,   // input 14
+  kSensePheromone = 1u << 5,  // input 15
+  kSenseAll = (1u << 6) - 1,
+};
+
+// Indices of the 16 NeatFA inputs, in the paper's order.
+enum NeatInput : int {
+  kInLightFront = 0,
+  kInLightLeft,
+  kInLightBack,
+  kInLightRight,
+  kInRangeFront,
+  kInRangeLeft,
+  kInRangeBack,
+  kInRangeRight,
+  kInCompassNorth,
+  kInCompassSouth,
+  kInCompassEast,
+  kInCompassWest,
+  kInHolding,
+  kInSeedHere,
+  kInPheromoneHere,
+  kInBias,
+  kNeatInputCount
+};
+
+struct RobotObservation {
+  std::array<float, kNeatInputCount> inputs{};  // groups not asked for stay 0 (bias is 1)
+  // Localisation, for the algorithms that assume it (CPFA, DDSA): always filled.
+  Vec2 position;
+  double heading_rad = 0.0;
+  bool holding = false;
+  bool picked_up = false;  // a seed was picked up during the previous tick
+  bool delivered = false;  // a seed was delivered during the previous tick
+  // The nearest robot or wall within range reach (kSenseRange): gap from this robot's body to
+  // the obstacle's surface, and its bearing relative to the heading (left positive).
+  double obstacle_gap_m = std::numeric_limits<double>::infinity();
+  double obstacle_bearing_rad = 0.0;
+};
+
+enum class LayPheromone : uint8_t {
+  no,
+  here,      // at the robot's position, only if no marker lies within the lay clearance
+  at_point,  // at `pheromone_point` (a localised robot marking a remembered site)
+};
+
+struct RobotCommand {
+  double left_mps = 0.0;  // clamped to +/- the maximum wheel speed
+  double right_mps = 0.0;
+  LayPheromone lay = LayPheromone::no;
+  Vec2 pheromone_point;
+};
+
+}  // namespace forage

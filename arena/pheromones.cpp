@@ -1,0 +1,52 @@
+#include "arena/pheromones.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace forage {
+
+PheromoneField::PheromoneField(double arena_half_m, double decay_per_s, double min_weight,
+                               int ticks_per_second)
+    : grid_(arena_half_m, 0.1, 512),
+      newest_in_cell_(grid_.cell_count(), -1),
+      decay_per_tick_(decay_per_s / ticks_per_second) {
+  if (decay_per_s > 0) {
+    // Expired once exp(-decay * age) <= min_weight, i.e. age >= ln(1 / min_weight) / decay.
+    const double ticks = std::log(1.0 / min_weight) / decay_per_tick_;
+    lifetime_ticks_ = ticks >= 9e18 ? INT64_MAX : static_cast<int64_t>(std::ceil(ticks));
+  }
+}
+
+void PheromoneField::lay(Vec2 position, int64_t tick) {
+  const int cell = grid_.cell_of(position);
+  const int64_t serial = laid_total();
+  markers_.push_back({position, tick, newest_in_cell_[cell]});
+  newest_in_cell_[cell] = serial;
+}
+
+void PheromoneField::expire(int64_t tick) {
+  while (!markers_.empty() && tick - markers_.front().birth_tick >= lifetime_ticks_) {
+    markers_.pop_front();
+    ++base_serial_;
+  }
+}
+
+double PheromoneField::weight(std::size_t k, int64_t tick) const {
+  return std::exp(-decay_per_tick_ * static_cast<double>(tick - markers_[k].birth_tick));
+}
+
+bool PheromoneField::any_within(Vec2 p, double radius) const {
+  if (markers_.empty()) return false;
+  const double r2 = radius * radius;
+  bool found = false;
+  grid_.for_each_cell_near(p, radius, [&](int cell) {
+    for (int64_t s = newest_in_cell_[cell]; !found && s >= base_serial_;) {
+      const Marker& m = markers_[static_cast<std::size_t>(s - base_serial_)];
+      if (distance2(m.position, p) <= r2) found = true;
+      s = m.older_in_cell;
+    }
+  });
+  return found;
+}
+
+}  // namespace forage

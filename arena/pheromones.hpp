@@ -1,0 +1,49 @@
+#pragma once
+// The pheromone field (SPEC 1): point markers whose weight decays as exp(-lambda * age) and
+// which vanish once the weight falls to the minimum. All markers of a field share one decay
+// rate, so they expire in the order they were laid: the field is a queue, and each grid cell
+// links its markers newest first, so a look-up stops at the first expired one.
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "arena/geometry.hpp"
+#include "arena/spatial_grid.hpp"
+
+namespace forage {
+
+class PheromoneField {
+ public:
+  PheromoneField() = default;
+  PheromoneField(double arena_half_m, double decay_per_s, double min_weight, int ticks_per_second);
+
+  void lay(Vec2 position, int64_t tick);
+  // Drops the markers whose weight at `tick` is at most the minimum weight.
+  void expire(int64_t tick);
+  bool any_within(Vec2 p, double radius) const;
+
+  // The live markers, oldest first: index k in [0, size()).
+  std::size_t size() const { return markers_.size(); }
+  Vec2 position(std::size_t k) const { return markers_[k].position; }
+  int64_t birth_tick(std::size_t k) const { return markers_[k].birth_tick; }
+  double weight(std::size_t k, int64_t tick) const;
+  // Serial number of marker k: unique for the trial, in laying order (for traces).
+  int64_t serial(std::size_t k) const { return base_serial_ + static_cast<int64_t>(k); }
+  int64_t laid_total() const { return base_serial_ + static_cast<int64_t>(markers_.size()); }
+  int64_t lifetime_ticks() const { return lifetime_ticks_; }
+
+ private:
+  struct Marker {
+    Vec2 position;
+    int64_t birth_tick;
+    int64_t older_in_cell;  // serial of the next older marker in the same cell, or -1
+  };
+  GridGeometry grid_;
+  std::vector<int64_t> newest_in_cell_;
+  std::deque<Marker> markers_;
+  int64_t base_serial_ = 0;  // serial of markers_.front()
+  double decay_per_tick_ = 0.0;
+  int64_t lifetime_ticks_ = INT64_MAX;
+};
+
+}  // namespace forage

@@ -1,0 +1,50 @@
+#pragma once
+// Physics engines behind one interface. The world hands an engine every robot's wheel speeds
+// once per tick; the engine moves the robots, keeping them apart and inside the walls.
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "arena/config.hpp"
+#include "arena/geometry.hpp"
+
+namespace forage {
+
+struct RobotPose {
+  Vec2 position;
+  double heading_rad = 0.0;
+};
+
+struct WheelSpeeds {
+  double left_mps = 0.0;
+  double right_mps = 0.0;
+};
+
+enum class PhysicsKind { kinematic, box2d };
+
+// "kinematic" or "box2d"; anything else is a UserError.
+PhysicsKind parse_physics(const std::string& name);
+const char* physics_name(PhysicsKind kind);
+
+// Exact differential-drive motion: constant wheel speeds for `dt_s` trace a circular arc (a
+// straight line when the speeds are equal).
+RobotPose drive(RobotPose pose, WheelSpeeds wheels, double wheel_separation_m, double dt_s);
+
+class PhysicsEngine {
+ public:
+  virtual ~PhysicsEngine() = default;
+  // Advances one tick. `poses` holds every robot's pose and is updated in place.
+  virtual void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) = 0;
+};
+
+// One engine per trial: Box2D is deterministic only for the same creation order, so a fresh
+// world is built for every trial from the robots' initial poses.
+std::unique_ptr<PhysicsEngine> make_physics_engine(PhysicsKind kind, const WorldConfig& config,
+                                                   const std::vector<RobotPose>& initial);
+
+std::unique_ptr<PhysicsEngine> make_kinematic_engine(const WorldConfig& config, int robots);
+std::unique_ptr<PhysicsEngine> make_box2d_engine(const WorldConfig& config,
+                                                 const std::vector<RobotPose>& initial);
+
+}  // namespace forage

@@ -1,0 +1,83 @@
+// The Box2D 2.4 engine: the high-fidelity reference. Robots are dynamic discs in a top-down
+// world with no gravity; walls are static edges. The wheels are velocity control: each tick a
+// robot's body gets the linear velocity of its wheels along its heading (no sideways slip) and
+// the matching angular velocity, then Box2D resolves the contacts.
+#include <box2d/box2d.h>
+
+#include <cmath>
+
+#include "arena/physics.hpp"
+
+namespace forage {
+namespace {
+
+class Box2dEngine final : public PhysicsEngine {
+ public:
+  Box2dEngine(const WorldConfig& c, const std::vector<RobotPose>& initial)
+      : world_(b2Vec2(0.0f, 0.0f)),
+        separation_(c.wheel_separation_m),
+        dt_(static_cast<float>(c.dt_s())),
+        velocity_iterations_(c.box2d_velocity_iterations),
+        position_iterations_(c.box2d_position_iterations) {
+    b2BodyDef wall_def;
+    b2Body* walls = world_.CreateBody(&wall_def);
+    const float h = static_cast<float>(c.arena_half_m);
+    const b2Vec2 corners[4] = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
+    b2ChainShape loop;
+    loop.CreateLoop(corners, 4);
+    walls->CreateFixture(&loop, 0.0f);
+
+    b2CircleShape disc;
+    disc.m_radius = static_cast<float>(c.robot_radius_m);
+    b2FixtureDef fixture;
+    fixture.shape = &disc;
+    fixture.density = 1.0f;
+    fixture.friction = 0.0f;
+    fixture.restitution = 0.0f;
+    bodies_.reserve(initial.size());
+    for (const RobotPose& p : initial) {
+      b2BodyDef def;
+      def.type = b2_dynamicBody;
+      def.position.Set(static_cast<float>(p.position.x), static_cast<float>(p.position.y));
+      def.angle = static_cast<float>(p.heading_rad);
+      def.fixedRotation = false;
+      b2Body* body = world_.CreateBody(&def);
+      body->CreateFixture(&fixture);
+      bodies_.push_back(body);
+    }
+  }
+
+  void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) override {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const double v = 0.5 * (wheels[i].left_mps + wheels[i].right_mps);
+      const double omega = (wheels[i].right_mps - wheels[i].left_mps) / separation_;
+      const double h = bodies_[i]->GetAngle();
+      bodies_[i]->SetLinearVelocity(
+          b2Vec2(static_cast<float>(v * std::cos(h)), static_cast<float>(v * std::sin(h))));
+      bodies_[i]->SetAngularVelocity(static_cast<float>(omega));
+    }
+    world_.Step(dt_, velocity_iterations_, position_iterations_);
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const b2Vec2 p = bodies_[i]->GetPosition();
+      poses[i].position = {p.x, p.y};
+      poses[i].heading_rad = wrap_angle(bodies_[i]->GetAngle());
+    }
+  }
+
+ private:
+  b2World world_;
+  std::vector<b2Body*> bodies_;
+  double separation_;
+  float dt_;
+  int velocity_iterations_;
+  int position_iterations_;
+};
+
+}  // namespace
+
+std::unique_ptr<PhysicsEngine> make_box2d_engine(const WorldConfig& config,
+                                                 const std::vector<RobotPose>& initial) {
+  return std::make_unique<Box2dEngine>(config, initial);
+}
+
+}  // namespace forage

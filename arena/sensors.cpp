@@ -1,0 +1,123 @@
+// The robots' sensors (SPEC 2): light eyes, range detectors, compass, holding, seed here,
+// pheromone here and the bias, plus the localisation CPFA and DDSA assume.
+#include <algorithm>
+#include <cmath>
+
+#include "arena/world.hpp"
+
+namespace forage {
+namespace {
+
+constexpr double kEyeOffsets[4] = {0.0, 0.5 * kPi, kPi, -0.5 * kPi};  // front, left, back, right
+
+// Sector of a bearing relative to the heading: 0 front [-45, 45], 1 left, 2 back, 3 right.
+int sector_of(double relative_bearing) {
+  const double a = std::abs(relative_bearing);
+  if (a <= 0.25 * kPi) return 0;
+  if (a > 0.75 * kPi) return 2;
+  return relative_bearing > 0 ? 1 : 3;
+}
+
+float pm1(bool b) { return b ? 1.0f : -1.0f; }
+
+}  // namespace
+
+void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
+  const WorldConfig& c = *config_;
+  if (sensors & kSenseRange) {
+    for (std::size_t i = 0; i < poses_.size(); ++i) robot_points_[i] = poses_[i].position;
+    robot_grid_.rebuild(robot_points_);
+  }
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    RobotObservation& o = out[i];
+    const RobotPose& pose = poses_[i];
+    o.position = pose.position;
+    o.heading_rad = pose.heading_rad;
+    o.holding = carrying_[i] >= 0;
+    o.picked_up = picked_up_[i] != 0;
+    o.delivered = delivered_[i] != 0;
+    o.inputs.fill(0.0f);
+    o.inputs[kInBias] = 1.0f;
+    if (sensors & kSenseLight) {
+      // Reading = exp(-2d/3) * max(0, 1 - 2 delta / pi), d the 3D distance to the light above
+      // the nest and delta the angle between the eye's axis and the bearing to the nest.
+      const Vec2 p = pose.position;
+      const double d = std::sqrt(p.norm2() + c.light_height_m * c.light_height_m);
+      const double strength = std::exp(-2.0 * d / 3.0);
+      const double to_nest = std::atan2(-p.y, -p.x) - pose.heading_rad;
+      for (int e = 0; e < 4; ++e) {
+        const double delta = std::abs(wrap_angle(to_nest - kEyeOffsets[e]));
+        o.inputs[kInLightFront + e] =
+            static_cast<float>(std::clamp(strength * std::max(0.0, 1.0 - 2.0 * delta / kPi), 0.0, 1.0));
+      }
+    }
+    if (sensors & kSenseRange) sense_range(static_cast<int>(i), o);
+    if (sensors & kSenseCompass) {
+      const double s = std::sin(pose.heading_rad), co = std::cos(pose.heading_rad);
+      o.inputs[kInCompassNorth] = static_cast<float>(std::max(0.0, s));
+      o.inputs[kInCompassSouth] = static_cast<float>(std::max(0.0, -s));
+      o.inputs[kInCompassEast] = static_cast<float>(std::max(0.0, co));
+      o.inputs[kInCompassWest] = static_cast<float>(std::max(0.0, -co));
+    }
+    if (sensors & kSenseHolding) o.inputs[kInHolding] = pm1(o.holding);
+    if (sensors & kSenseSeedHere) {
+      o.inputs[kInSeedHere] = pm1(count_seeds_on_ground_within(pose.position, c.pickup_radius_m) > 0);
+    }
+    if (sensors & kSensePheromone) {
+      o.inputs[kInPheromoneHere] =
+          pm1(pheromones_.any_within(pose.position, c.pheromone_sense_radius_m));
+    }
+  }
+}
+
+// Range detectors: four 90-degree sectors seeing robots and walls up to range_reach_m beyond
+// the body; reading 1 - gap / reach. A robot is seen in the sector holding the bearing of its
+// centre, at the gap between the two bodies. A wall is seen along the sector's ray closest to
+// the wall's normal, at the gap along that ray. The nearest obstacle is also reported.
+void World::sense_range(int i, RobotObservation& o) const {
+  const WorldConfig& c = *config_;
+  const double r = c.robot_radius_m;
+  const double reach = c.range_reach_m;
+  const RobotPose& pose = poses_[i];
+  double gap[4] = {reach, reach, reach, reach};
+  o.obstacle_gap_m = std::numeric_limits<double>::infinity();
+  auto nearest = [&](double g, double relative_bearing) {
+    if (g < o.obstacle_gap_m) {
+      o.obstacle_gap_m = g;
+      o.obstacle_bearing_rad = relative_bearing;
+    }
+  };
+  robot_grid_.for_each_near(pose.position, 2 * r + reach, [&](int j) {
+    if (j == i) return;
+    const Vec2 d = poses_[j].position - pose.position;
+    const double g = std::max(0.0, d.norm() - 2 * r);
+    if (g >= reach) return;
+    const double rel = wrap_angle(std::atan2(d.y, d.x) - pose.heading_rad);
+    const int s = sector_of(rel);
+    gap[s] = std::min(gap[s], g);
+    nearest(g, rel);
+  });
+  // Walls: east, north, west, south; distance from the centre along the outward normal.
+  const double h = c.arena_half_m;
+  const double wall_dist[4] = {h - pose.position.x, h - pose.position.y, h + pose.position.x,
+                               h + pose.position.y};
+  for (int w = 0; w < 4; ++w) {
+    const double dist = wall_dist[w];
+    if (dist - r >= reach) continue;
+    const double normal_rel = wrap_angle(w * 0.5 * kPi - pose.heading_rad);
+    nearest(std::max(0.0, dist - r), normal_rel);
+    for (int s = 0; s < 4; ++s) {
+      // Angle between the wall normal and the nearest ray of sector s.
+      const double off = std::abs(wrap_angle(normal_rel - kEyeOffsets[s]));
+      const double phi = std::max(0.0, off - 0.25 * kPi);
+      if (phi >= 0.5 * kPi) continue;
+      const double g = std::max(0.0, dist / std::cos(phi) - r);
+      gap[s] = std::min(gap[s], g);
+    }
+  }
+  for (int s = 0; s < 4; ++s) {
+    o.inputs[kInRangeFront + s] = static_cast<float>(gap[s] < reach ? 1.0 - gap[s] / reach : 0.0);
+  }
+}
+
+}  // namespace forage

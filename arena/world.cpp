@@ -1,0 +1,153 @@
+#include "arena/world.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "arena/seed_layout.hpp"
+#include "common/error.hpp"
+
+namespace forage {
+
+std::vector<RobotPose> place_robots(const WorldConfig& c, int robots, Rng& rng) {
+  const double r = c.robot_radius_m;
+  // Random sequential placement jams near half coverage; keep the swarm below a third.
+  const double needed = 0.5 * std::sqrt(robots * kPi * r * r / (1.0 / 3.0));
+  const double half = std::min(std::max(c.start_half_m, needed), c.arena_half_m - r);
+  if (needed > c.arena_half_m - r) {
+    fail("{} robots do not fit in the arena (arena_half_m = {})", robots, c.arena_half_m);
+  }
+  std::vector<RobotPose> poses;
+  poses.reserve(robots);
+  DynamicGrid grid(c.arena_half_m, 2 * r);
+  std::vector<Vec2> placed;
+  const double lo = -half + r, hi = half - r;
+  for (int i = 0; i < robots; ++i) {
+    bool ok = false;
+    for (int attempt = 0; attempt < c.placement_attempts && !ok; ++attempt) {
+      const Vec2 p{rng.uniform(lo, hi), rng.uniform(lo, hi)};
+      ok = true;
+      grid.for_each_near(p, 2 * r, [&](int j) {
+        if (distance2(p, placed[j]) < 4 * r * r) ok = false;
+      });
+      if (ok) {
+        placed.push_back(p);
+        poses.push_back({p, rng.uniform(-kPi, kPi)});
+        grid.rebuild(placed);
+      }
+    }
+    if (!ok) fail("could not place robot {} of {} in the start square", i + 1, robots);
+  }
+  return poses;
+}
+
+World::World(const WorldSetup& s)
+    : config_(s.config),
+      distribution_(s.distribution),
+      pheromones_(s.config->arena_half_m, s.pheromone_decay_per_s, s.config->pheromone_min_weight,
+                  s.config->ticks_per_second),
+      robot_grid_(s.config->arena_half_m,
+                  2 * s.config->robot_radius_m + s.config->range_reach_m) {
+  if (s.robots < 1) fail("the swarm needs at least one robot, got {}", s.robots);
+  Rng layout_rng(derive_seed(s.trial_seed, {kTagLayout}));
+  seeds_ = place_seeds(*config_, *distribution_, layout_rng);
+  seed_state_.assign(seeds_.size(), SeedState::ground);
+  seed_grid_ = StaticGrid(config_->arena_half_m, 0.25, seeds_);
+  Rng start_rng(derive_seed(s.trial_seed, {kTagStart}));
+  poses_ = place_robots(*config_, s.robots, start_rng);
+  carrying_.assign(s.robots, -1);
+  picked_up_.assign(s.robots, 0);
+  delivered_.assign(s.robots, 0);
+  wheels_.resize(s.robots);
+  robot_points_.resize(s.robots);
+  physics_ = make_physics_engine(s.physics, *config_, poses_);
+}
+
+void World::step(std::span<const RobotCommand> commands) {
+  const double vmax = config_->max_wheel_speed_mps;
+  const double clearance = config_->pheromone_lay_clearance_m;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    const RobotCommand& c = commands[i];
+    // NaN from a controller must not poison the physics: treat it as "stop".
+    auto clamp = [vmax](double v) { return std::isfinite(v) ? std::clamp(v, -vmax, vmax) : 0.0; };
+    wheels_[i] = {clamp(c.left_mps), clamp(c.right_mps)};
+    if (c.lay == LayPheromone::here) {
+      if (!pheromones_.any_within(poses_[i].position, clearance)) {
+        pheromones_.lay(poses_[i].position, tick_);
+      }
+    } else if (c.lay == LayPheromone::at_point && std::isfinite(c.pheromone_point.x) &&
+               std::isfinite(c.pheromone_point.y)) {
+      pheromones_.lay(c.pheromone_point, tick_);
+    }
+  }
+  physics_->step(poses_, wheels_);
+  ++tick_;
+  pick_up_and_deliver();
+  pheromones_.expire(tick_);
+#if !defined(NDEBUG) || defined(FORAGE_CHECK_INVARIANTS)
+  if (!conservation_holds()) throw std::logic_error("seed conservation violated");
+#endif
+}
+
+void World::pick_up_and_deliver() {
+  events_.clear();
+  const double pick2 = config_->pickup_radius_m * config_->pickup_radius_m;
+  const double nest2 = config_->nest_radius_m * config_->nest_radius_m;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    picked_up_[i] = 0;
+    delivered_[i] = 0;
+    const Vec2 p = poses_[i].position;
+    if (carrying_[i] < 0) {
+      // The nearest seed on the ground within reach (lowest index on a tie).
+      int best = -1;
+      double best_d2 = 0.0;
+      seed_grid_.for_each_near(p, config_->pickup_radius_m, [&](int s) {
+        if (seed_state_[s] != SeedState::ground) return;
+        const double d2 = distance2(p, seeds_[s]);
+        if (d2 > pick2) return;
+        if (best < 0 || d2 < best_d2 || (d2 == best_d2 && s < best)) {
+          best = s;
+          best_d2 = d2;
+        }
+      });
+      if (best >= 0) {
+        seed_state_[best] = SeedState::carried;
+        carrying_[i] = best;
+        picked_up_[i] = 1;
+        ++pickups_;
+        events_.push_back({static_cast<int>(i), best, false});
+      }
+    } else if (p.norm2() <= nest2) {
+      seed_state_[carrying_[i]] = SeedState::delivered;
+      events_.push_back({static_cast<int>(i), carrying_[i], true});
+      carrying_[i] = -1;
+      delivered_[i] = 1;
+      ++deliveries_;
+      last_delivery_tick_ = tick_;
+    }
+  }
+}
+
+int World::count_seeds_on_ground_within(Vec2 p, double radius) const {
+  int n = 0;
+  const double r2 = radius * radius;
+  seed_grid_.for_each_near(p, radius, [&](int s) {
+    if (seed_state_[s] == SeedState::ground && distance2(p, seeds_[s]) <= r2) ++n;
+  });
+  return n;
+}
+
+bool World::conservation_holds() const {
+  int ground = 0, carried = 0, delivered = 0;
+  for (SeedState s : seed_state_) {
+    ground += s == SeedState::ground;
+    carried += s == SeedState::carried;
+    delivered += s == SeedState::delivered;
+  }
+  const int held = static_cast<int>(
+      std::count_if(carrying_.begin(), carrying_.end(), [](int s) { return s >= 0; }));
+  return ground + carried + delivered == seed_count() && carried == held &&
+         delivered == deliveries_ && carried + delivered == pickups_;
+}
+
+}  // namespace forage

@@ -1,0 +1,103 @@
+#pragma once
+// The mutable state of one trial: robots, seeds, pheromones, scores and the clock. The world
+// configuration is the immutable model that many worlds share; a World is created per trial
+// from (config, distribution, swarm size, trial seed) and advanced one tick at a time.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "arena/config.hpp"
+#include "arena/observation.hpp"
+#include "arena/pheromones.hpp"
+#include "arena/physics.hpp"
+#include "arena/spatial_grid.hpp"
+#include "common/rng.hpp"
+
+namespace forage {
+
+enum class SeedState : uint8_t { ground, carried, delivered };
+
+struct SeedEvent {
+  int robot;
+  int seed;
+  bool delivery;  // false: pickup
+};
+
+struct WorldSetup {
+  const WorldConfig* config = nullptr;
+  const Distribution* distribution = nullptr;
+  int robots = 1;
+  uint64_t trial_seed = 0;  // the environment: seed layout and start poses
+  PhysicsKind physics = PhysicsKind::kinematic;
+  double pheromone_decay_per_s = 0.0382;
+};
+
+class World {
+ public:
+  explicit World(const WorldSetup& setup);
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Fills one observation per robot with the requested sensor groups (SensorGroup flags).
+  void observe(unsigned sensors, std::span<RobotObservation> out) const;
+  // Advances one tick: lays pheromones, moves robots, then pickups, deliveries and decay.
+  void step(std::span<const RobotCommand> commands);
+
+  // Every seed delivered (the trial may end early).
+  bool all_delivered() const { return deliveries_ == seed_count(); }
+
+  // Queries a localised controller may make of the world.
+  int count_seeds_on_ground_within(Vec2 p, double radius) const;
+  const PheromoneField& pheromones() const { return pheromones_; }
+
+  const WorldConfig& config() const { return *config_; }
+  const Distribution& distribution() const { return *distribution_; }
+  int64_t tick() const { return tick_; }
+  int robot_count() const { return static_cast<int>(poses_.size()); }
+  int seed_count() const { return static_cast<int>(seeds_.size()); }
+  const std::vector<RobotPose>& poses() const { return poses_; }
+  const std::vector<Vec2>& seed_positions() const { return seeds_; }
+  SeedState seed_state(int s) const { return seed_state_[s]; }
+  int carried_seed(int robot) const { return carrying_[robot]; }  // -1 if none
+  std::span<const SeedEvent> events_this_tick() const { return events_; }
+  int pickups() const { return pickups_; }
+  int deliveries() const { return deliveries_; }
+  int carried_count() const { return pickups_ - deliveries_; }
+  int64_t last_delivery_tick() const { return last_delivery_tick_; }
+  // Fitness of SPEC 1: 1 per pickup + 2 per delivery.
+  double fitness() const { return pickups_ + 2.0 * deliveries_; }
+  // seeds on the ground + carried + delivered == all seeds (checked each tick in debug builds).
+  bool conservation_holds() const;
+
+ private:
+  void pick_up_and_deliver();
+  void sense_range(int robot, RobotObservation& o) const;
+
+  const WorldConfig* config_;
+  const Distribution* distribution_;
+  std::vector<Vec2> seeds_;
+  std::vector<SeedState> seed_state_;
+  StaticGrid seed_grid_;
+  std::vector<RobotPose> poses_;
+  std::vector<int> carrying_;
+  std::vector<uint8_t> picked_up_;
+  std::vector<uint8_t> delivered_;
+  std::vector<WheelSpeeds> wheels_;
+  std::vector<SeedEvent> events_;
+  PheromoneField pheromones_;
+  std::unique_ptr<PhysicsEngine> physics_;
+  // For the range sensors: rebuilt by observe() when they are asked for.
+  mutable DynamicGrid robot_grid_;
+  mutable std::vector<Vec2> robot_points_;
+  int64_t tick_ = 0;
+  int pickups_ = 0;
+  int deliveries_ = 0;
+  int64_t last_delivery_tick_ = -1;
+};
+
+// Start poses (SPEC 1): uniform in the start square, not overlapping, random headings. The
+// square grows when the swarm would cover more than a third of it (a large swarm).
+std::vector<RobotPose> place_robots(const WorldConfig& config, int robots, Rng& rng);
+
+}  // namespace forage

@@ -1,0 +1,104 @@
+// forage run: K trials of one algorithm, a table or one JSON object.
+#include <chrono>
+#include <cstdio>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.hpp"
+#include "common/parallel.hpp"
+#include "common/stats.hpp"
+#include "experiments/cli/commands.hpp"
+#include "experiments/cli/scenario.hpp"
+
+namespace forage::cli {
+namespace {
+
+struct RunOptions {
+  ScenarioOptions scenario;
+  int trials = 1;
+  int threads = 0;
+  bool json = false;
+};
+
+void run(const RunOptions& o) {
+  if (o.trials < 1 || o.trials > 1'000'000) fail("--trials: must be between 1 and 1000000, got {}", o.trials);
+  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
+  auto sc = resolve_scenario(o.scenario);
+  std::vector<TrialSpec> specs;
+  for (int k = 0; k < o.trials; ++k) specs.push_back({trial_seed(sc->seed, k), sc->distribution});
+  const auto start = std::chrono::steady_clock::now();
+  const int threads = o.threads > 0 ? o.threads : default_thread_count();
+  const auto results = run_trials(*sc->algorithm, sc->setup, specs, threads);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::vector<double> collected, percent, fitness, fitness_percent;
+  int64_t ticks = 0;
+  for (const auto& r : results) {
+    collected.push_back(r.deliveries);
+    percent.push_back(r.percent_collected);
+    fitness.push_back(r.fitness);
+    fitness_percent.push_back(r.fitness_percent);
+    ticks += r.ticks;
+  }
+  const Summary pc = summarize(percent), col = summarize(collected), fit = summarize(fitness),
+                fp = summarize(fitness_percent);
+  if (o.json) {
+    nlohmann::ordered_json j;
+    j["algorithm"] = o.scenario.algorithm;
+    j["distribution"] = sc->distribution->name;
+    j["robots"] = sc->setup.robots;
+    j["seed"] = sc->seed;
+    j["trials"] = o.trials;
+    j["physics"] = sc->physics_name;
+    j["duration_s"] = sc->world.duration_s;
+    j["seeds_total"] = sc->distribution->seed_count();
+    j["seeds_collected_mean"] = col.mean;
+    j["percent_collected_mean"] = pc.mean;
+    j["percent_collected_std"] = pc.stddev;
+    j["fitness_mean"] = fit.mean;
+    j["fitness_percent_mean"] = fp.mean;
+    j["ticks"] = ticks;
+    j["wall_seconds"] = wall;
+    auto& rows = j["per_trial"] = nlohmann::ordered_json::array();
+    for (const auto& r : results) {
+      rows.push_back({{"seed", r.seed},
+                      {"pickups", r.pickups},
+                      {"deliveries", r.deliveries},
+                      {"fitness", r.fitness},
+                      {"percent_collected", r.percent_collected},
+                      {"ticks", r.ticks},
+                      {"last_delivery_tick", r.last_delivery_tick}});
+    }
+    std::printf("%s\n", j.dump(2).c_str());
+    return;
+  }
+  std::printf("%s on %s, %d robots, %s physics, master seed %llu\n", o.scenario.algorithm.c_str(),
+              sc->distribution->name.c_str(), sc->setup.robots, sc->physics_name.c_str(),
+              static_cast<unsigned long long>(sc->seed));
+  std::printf("%6s  %20s  %8s  %10s  %8s  %9s  %8s\n", "trial", "seed", "pickups", "delivered",
+              "percent", "fitness", "ticks");
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const auto& r = results[k];
+    std::printf("%6zu  %20llu  %8d  %10d  %7.2f%%  %9.0f  %8lld\n", k,
+                static_cast<unsigned long long>(r.seed), r.pickups, r.deliveries,
+                r.percent_collected, r.fitness, static_cast<long long>(r.ticks));
+  }
+  std::printf("percent collected %.2f +/- %.2f (mean +/- sd over %d trials), fitness %.1f, "
+              "fitness percent %.2f, %.2f s\n",
+              pc.mean, pc.stddev, o.trials, fit.mean, fp.mean, wall);
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* c = app.add_subcommand("run", "Run trials of one algorithm and print the results");
+  opts->scenario.add_to(*c);
+  c->add_option("--trials,-k", opts->trials, "Number of trials")->capture_default_str();
+  c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
+  c->add_flag("--json", opts->json, "Print one JSON object instead of a table");
+  c->callback([opts] { run(*opts); });
+}
+
+}  // namespace forage::cli

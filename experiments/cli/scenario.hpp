@@ -1,0 +1,49 @@
+#pragma once
+// The options that say what to simulate (algorithm, world, swarm, seed), shared by `run`,
+// `bench` and the other commands that run trials, and their validation.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "arena/config.hpp"
+#include "arena/controller.hpp"
+#include "arena/trial.hpp"
+
+namespace forage::cli {
+
+inline constexpr int kMaxRobots = 10000;
+
+struct ScenarioOptions {
+  std::string algorithm = "random";
+  std::string distribution = "semi-clustered";
+  int robots = 6;
+  std::string seed = "1";
+  double duration_s = 0.0;  // 0: the world's duration
+  std::string physics = "kinematic";
+  std::string config_file;
+  std::string params_file;
+  std::string genome_file;
+  std::vector<std::string> settings;  // key=value
+
+  void add_to(CLI::App& command);
+};
+
+struct Scenario {
+  WorldConfig world;
+  std::shared_ptr<const Algorithm> algorithm;
+  const Distribution* distribution = nullptr;
+  BatchSetup setup;
+  uint64_t seed = 0;
+  std::string physics_name;
+};
+
+// Loads the world config and builds the algorithm; bad values are UserErrors naming the flag.
+// The returned Scenario must not be moved (setup and distribution point into `world`).
+std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& options);
+
+uint64_t parse_seed(const std::string& text, const std::string& flag);
+
+}  // namespace forage::cli
