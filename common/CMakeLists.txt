@@ -1,5 +1,6 @@
 add_library(forage_common
   atomic_file.cpp
+  evaluation.cpp
   parallel.cpp
   progress.cpp
   settings.cpp

@@ -1,0 +1,44 @@
+#pragma once
+// Evaluation backends: how an evolution gets its candidates evaluated, without knowing whether
+// the work runs on this thread, on all cores, or on the ranks of an MPI job.
+//
+// Work is described as text so that it can cross process boundaries: a Job names a registered
+// job kind and carries a context (e.g. the experiment's configuration, sent once), and each
+// candidate is a payload (e.g. a genome as JSON plus its seed). A worker builds the runner for
+// (kind, context) once and answers each payload with a result string. Runners must be pure
+// functions of their payload, so every backend gives the same answers.
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace forage {
+
+struct Job {
+  std::string kind;     // a name passed to register_job_kind
+  std::string context;  // shared by every payload of the job
+};
+
+using JobRunner = std::function<std::string(std::string_view payload)>;
+using JobRunnerFactory = std::function<JobRunner(const std::string& context)>;
+
+// Registers a job kind (call once per kind, before any backend runs it; idempotent by name).
+void register_job_kind(const std::string& kind, JobRunnerFactory factory);
+JobRunner make_job_runner(const Job& job);
+
+class EvaluationBackend {
+ public:
+  virtual ~EvaluationBackend() = default;
+  // results[i] = runner(payloads[i]); the order of evaluation is the backend's business.
+  virtual std::vector<std::string> run(const Job& job, std::span<const std::string> payloads) = 0;
+  virtual std::string describe() const = 0;
+  // Threads this process uses per job (callers may size batches by it).
+  virtual int threads() const = 0;
+};
+
+// threads == 1: serial, in this thread. Otherwise a pool of `threads` threads.
+std::unique_ptr<EvaluationBackend> make_thread_backend(int threads);
+
+}  // namespace forage
