@@ -2,6 +2,7 @@
 // What a robot senses (SPEC 2) and what it may do. The arena computes only the sensor groups a
 // controller asks for.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -46,13 +47,16 @@ struct RobotObservation {
   // Localisation, for the algorithms that assume it (CPFA, DDSA): always filled.
   Vec2 position;
   double heading_rad = 0.0;
+  Vec2 facing{1.0, 0.0};  // unit vector of the heading
   bool holding = false;
   bool picked_up = false;  // a seed was picked up during the previous tick
   bool delivered = false;  // a seed was delivered during the previous tick
   // The nearest robot or wall within range reach (kSenseRange): gap from this robot's body to
-  // the obstacle's surface, and its bearing relative to the heading (left positive).
+  // the obstacle's surface, and its direction in the robot's frame (x ahead, y to the left; not
+  // normalised), from which the bearing follows (left positive).
   double obstacle_gap_m = std::numeric_limits<double>::infinity();
-  double obstacle_bearing_rad = 0.0;
+  Vec2 obstacle_direction{1.0, 0.0};
+  double obstacle_bearing_rad() const { return std::atan2(obstacle_direction.y, obstacle_direction.x); }
 };
 
 enum class LayPheromone : uint8_t {

@@ -20,22 +20,29 @@ RobotPose drive(RobotPose pose, WheelSpeeds wheels, double wheel_separation_m, d
   const double v = 0.5 * (wheels.left_mps + wheels.right_mps);
   const double omega = (wheels.right_mps - wheels.left_mps) / wheel_separation_m;
   const double turn = omega * dt_s;
-  const double h = pose.heading_rad;
   if (std::abs(turn) < 1e-9) {
-    pose.position = pose.position + (v * dt_s) * unit(h);
-  } else {
-    const double radius = v / omega;
-    pose.position.x += radius * (std::sin(h + turn) - std::sin(h));
-    pose.position.y -= radius * (std::cos(h + turn) - std::cos(h));
+    pose.position = pose.position + (v * dt_s) * pose.facing;
+    pose.heading_rad = wrap_angle(pose.heading_rad + turn);
+    return pose;
   }
-  pose.heading_rad = wrap_angle(h + turn);
+  // Rotate the facing vector by the turn; the arc's chord follows from the two facings.
+  const Vec2 f = pose.facing;
+  const double c = std::cos(turn), s = std::sin(turn);
+  const Vec2 g{f.x * c - f.y * s, f.x * s + f.y * c};
+  if (v != 0.0) {
+    const double radius = v / omega;
+    pose.position.x += radius * (g.y - f.y);
+    pose.position.y -= radius * (g.x - f.x);
+  }
+  pose.heading_rad = wrap_angle(pose.heading_rad + turn);
+  pose.facing = g;
   return pose;
 }
 
 std::unique_ptr<PhysicsEngine> make_physics_engine(PhysicsKind kind, const WorldConfig& config,
                                                    const std::vector<RobotPose>& initial) {
   if (kind == PhysicsKind::box2d) return make_box2d_engine(config, initial);
-  return make_kinematic_engine(config, static_cast<int>(initial.size()));
+  return make_kinematic_engine(config);
 }
 
 }  // namespace forage

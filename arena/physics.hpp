@@ -8,12 +8,18 @@
 
 #include "arena/config.hpp"
 #include "arena/geometry.hpp"
+#include "arena/spatial_grid.hpp"
 
 namespace forage {
 
 struct RobotPose {
   Vec2 position;
   double heading_rad = 0.0;
+  Vec2 facing{1.0, 0.0};  // unit(heading_rad), kept by the engines so that sensors need no trig
+
+  static RobotPose at(Vec2 position, double heading_rad) {
+    return {position, heading_rad, unit(heading_rad)};
+  }
 };
 
 struct WheelSpeeds {
@@ -34,8 +40,10 @@ RobotPose drive(RobotPose pose, WheelSpeeds wheels, double wheel_separation_m, d
 class PhysicsEngine {
  public:
   virtual ~PhysicsEngine() = default;
-  // Advances one tick. `poses` holds every robot's pose and is updated in place.
-  virtual void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) = 0;
+  // Advances one tick. `poses` holds every robot's pose and is updated in place; `neighbours`
+  // indexes the poses as they were before this step (an engine may use it as a broad phase).
+  virtual void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
+                    const DynamicGrid& neighbours) = 0;
 };
 
 // One engine per trial: Box2D is deterministic only for the same creation order, so a fresh
@@ -43,7 +51,7 @@ class PhysicsEngine {
 std::unique_ptr<PhysicsEngine> make_physics_engine(PhysicsKind kind, const WorldConfig& config,
                                                    const std::vector<RobotPose>& initial);
 
-std::unique_ptr<PhysicsEngine> make_kinematic_engine(const WorldConfig& config, int robots);
+std::unique_ptr<PhysicsEngine> make_kinematic_engine(const WorldConfig& config);
 std::unique_ptr<PhysicsEngine> make_box2d_engine(const WorldConfig& config,
                                                  const std::vector<RobotPose>& initial);
 

@@ -47,13 +47,13 @@ class Box2dEngine final : public PhysicsEngine {
     }
   }
 
-  void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) override {
+  void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
+            const DynamicGrid& /*neighbours: Box2D has its own broad phase*/) override {
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       const double v = 0.5 * (wheels[i].left_mps + wheels[i].right_mps);
       const double omega = (wheels[i].right_mps - wheels[i].left_mps) / separation_;
-      const double h = bodies_[i]->GetAngle();
-      bodies_[i]->SetLinearVelocity(
-          b2Vec2(static_cast<float>(v * std::cos(h)), static_cast<float>(v * std::sin(h))));
+      const Vec2 f = poses[i].facing;
+      bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v * f.x), static_cast<float>(v * f.y)));
       bodies_[i]->SetAngularVelocity(static_cast<float>(omega));
     }
     world_.Step(dt_, velocity_iterations_, position_iterations_);
@@ -61,6 +61,7 @@ class Box2dEngine final : public PhysicsEngine {
       const b2Vec2 p = bodies_[i]->GetPosition();
       poses[i].position = {p.x, p.y};
       poses[i].heading_rad = wrap_angle(bodies_[i]->GetAngle());
+      poses[i].facing = unit(poses[i].heading_rad);
     }
   }
 

@@ -3,6 +3,7 @@
 // Cost is linear in the number of robots: neighbours come from a uniform grid.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "arena/physics.hpp"
 #include "arena/spatial_grid.hpp"
@@ -12,24 +13,25 @@ namespace {
 
 class KinematicEngine final : public PhysicsEngine {
  public:
-  KinematicEngine(const WorldConfig& c, int robots)
+  explicit KinematicEngine(const WorldConfig& c)
       : radius_(c.robot_radius_m),
         wall_(c.arena_half_m - c.robot_radius_m),
         separation_(c.wheel_separation_m),
         dt_(c.dt_s()),
-        grid_(c.arena_half_m, 2 * c.robot_radius_m),
-        points_(robots) {}
+        max_step_m_(c.max_wheel_speed_mps * c.dt_s()) {}
 
-  void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) override {
+  void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
+            const DynamicGrid& neighbours) override {
     for (std::size_t i = 0; i < poses.size(); ++i) {
       poses[i] = drive(poses[i], wheels[i], separation_, dt_);
       clamp_to_walls(poses[i].position);
     }
-    // A robot moves at most 0.01 m a tick, so overlaps are shallow; a few relaxation passes
-    // settle even a crowd at the nest. Each pass ends inside the walls.
+    find_contacts(poses, neighbours);
+    // A robot moves at most a few millimetres a tick, so contacts are shallow: a few relaxation
+    // passes over this tick's contacts settle even a crowd at the nest. A contact that a push
+    // creates is found next tick.
     constexpr int kPasses = 4;
-    for (int pass = 0; pass < kPasses; ++pass) {
-      if (!separate(poses)) break;
+    for (int pass = 0; pass < kPasses && relax_contacts(poses); ++pass) {
     }
   }
 
@@ -39,44 +41,55 @@ class KinematicEngine final : public PhysicsEngine {
     p.y = std::clamp(p.y, -wall_, wall_);
   }
 
-  // One pass of pairwise separation; returns whether any pair overlapped.
-  bool separate(std::vector<RobotPose>& poses) {
-    const std::size_t n = poses.size();
-    for (std::size_t i = 0; i < n; ++i) points_[i] = poses[i].position;
-    grid_.rebuild(points_);
-    const double contact = 2 * radius_;
-    const double contact2 = contact * contact;
-    bool any = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      grid_.for_each_near(points_[i], contact, [&](int j) {
-        if (static_cast<std::size_t>(j) <= i) return;
-        Vec2 d = poses[j].position - poses[i].position;
-        const double d2 = d.norm2();
-        if (d2 >= contact2) return;
-        any = true;
-        double dist = std::sqrt(d2);
-        if (dist < 1e-12) {  // coincident centres: separate along x, deterministically
-          d = {1.0, 0.0};
-          dist = 1.0;
+  // Every pair of robots closer than two radii, each pair once (i < j). The grid holds the
+  // positions before this tick's motion, in which each robot moved at most one step, so every
+  // contact is within two radii plus two steps there.
+  void find_contacts(const std::vector<RobotPose>& poses, const DynamicGrid& before) {
+    const double contact2 = 4 * radius_ * radius_;
+    const double reach = 2 * radius_ + 2 * max_step_m_ + 1e-9;
+    contacts_.clear();
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      before.for_each_near(before.point(i), reach, [&](int j) {
+        if (static_cast<std::size_t>(j) > i &&
+            distance2(poses[i].position, poses[j].position) < contact2) {
+          contacts_.push_back({static_cast<int>(i), j});
         }
-        const double push = 0.5 * (contact - std::sqrt(d2)) / dist;
-        poses[i].position = poses[i].position - push * d;
-        poses[j].position = poses[j].position + push * d;
       });
     }
-    for (auto& p : poses) clamp_to_walls(p.position);
+  }
+
+  // One pass pushing each overlapping pair apart equally; returns whether any overlapped.
+  bool relax_contacts(std::vector<RobotPose>& poses) {
+    const double contact = 2 * radius_;
+    bool any = false;
+    for (const auto [i, j] : contacts_) {
+      Vec2 d = poses[j].position - poses[i].position;
+      const double d2 = d.norm2();
+      if (d2 >= contact * contact) continue;
+      any = true;
+      double dist = std::sqrt(d2);
+      const double depth = contact - dist;
+      if (dist < 1e-12) {  // coincident centres: separate along x, deterministically
+        d = {1.0, 0.0};
+        dist = 1.0;
+      }
+      const double push = 0.5 * depth / dist;
+      poses[i].position = poses[i].position - push * d;
+      poses[j].position = poses[j].position + push * d;
+      clamp_to_walls(poses[i].position);
+      clamp_to_walls(poses[j].position);
+    }
     return any;
   }
 
-  double radius_, wall_, separation_, dt_;
-  DynamicGrid grid_;
-  std::vector<Vec2> points_;
+  double radius_, wall_, separation_, dt_, max_step_m_;
+  std::vector<std::pair<int, int>> contacts_;
 };
 
 }  // namespace
 
-std::unique_ptr<PhysicsEngine> make_kinematic_engine(const WorldConfig& config, int robots) {
-  return std::make_unique<KinematicEngine>(config, robots);
+std::unique_ptr<PhysicsEngine> make_kinematic_engine(const WorldConfig& config) {
+  return std::make_unique<KinematicEngine>(config);
 }
 
 }  // namespace forage

@@ -10,29 +10,18 @@ namespace {
 
 constexpr double kEyeOffsets[4] = {0.0, 0.5 * kPi, kPi, -0.5 * kPi};  // front, left, back, right
 
-// Sector of a bearing relative to the heading: 0 front [-45, 45], 1 left, 2 back, 3 right.
-int sector_of(double relative_bearing) {
-  const double a = std::abs(relative_bearing);
-  if (a <= 0.25 * kPi) return 0;
-  if (a > 0.75 * kPi) return 2;
-  return relative_bearing > 0 ? 1 : 3;
-}
-
 float pm1(bool b) { return b ? 1.0f : -1.0f; }
 
 }  // namespace
 
 void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
   const WorldConfig& c = *config_;
-  if (sensors & kSenseRange) {
-    for (std::size_t i = 0; i < poses_.size(); ++i) robot_points_[i] = poses_[i].position;
-    robot_grid_.rebuild(robot_points_);
-  }
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     RobotObservation& o = out[i];
     const RobotPose& pose = poses_[i];
     o.position = pose.position;
     o.heading_rad = pose.heading_rad;
+    o.facing = pose.facing;
     o.holding = carrying_[i] >= 0;
     o.picked_up = picked_up_[i] != 0;
     o.delivered = delivered_[i] != 0;
@@ -53,7 +42,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     }
     if (sensors & kSenseRange) sense_range(static_cast<int>(i), o);
     if (sensors & kSenseCompass) {
-      const double s = std::sin(pose.heading_rad), co = std::cos(pose.heading_rad);
+      const double s = pose.facing.y, co = pose.facing.x;
       o.inputs[kInCompassNorth] = static_cast<float>(std::max(0.0, s));
       o.inputs[kInCompassSouth] = static_cast<float>(std::max(0.0, -s));
       o.inputs[kInCompassEast] = static_cast<float>(std::max(0.0, co));
@@ -81,31 +70,45 @@ void World::sense_range(int i, RobotObservation& o) const {
   const RobotPose& pose = poses_[i];
   double gap[4] = {reach, reach, reach, reach};
   o.obstacle_gap_m = std::numeric_limits<double>::infinity();
-  auto nearest = [&](double g, double relative_bearing) {
-    if (g < o.obstacle_gap_m) {
-      o.obstacle_gap_m = g;
-      o.obstacle_bearing_rad = relative_bearing;
-    }
-  };
-  robot_grid_.for_each_near(pose.position, 2 * r + reach, [&](int j) {
+  // Robots: classify by the bearing of their centre without trigonometry, in the robot's frame
+  // (ahead, to the left); the nearest one's bearing is computed once at the end.
+  const Vec2 dir = pose.facing;
+  const double seen = 2 * r + reach;
+  Vec2 nearest_robot_rel{0.0, 0.0};
+  double nearest_robot_gap = std::numeric_limits<double>::infinity();
+  neighbours_.for_each_near(pose.position, seen, [&](int j) {
     if (j == i) return;
     const Vec2 d = poses_[j].position - pose.position;
-    const double g = std::max(0.0, d.norm() - 2 * r);
-    if (g >= reach) return;
-    const double rel = wrap_angle(std::atan2(d.y, d.x) - pose.heading_rad);
-    const int s = sector_of(rel);
+    const double d2 = d.norm2();
+    if (d2 >= seen * seen) return;
+    const double g = std::max(0.0, std::sqrt(d2) - 2 * r);
+    const double ahead = d.x * dir.x + d.y * dir.y;
+    const double left = dir.x * d.y - dir.y * d.x;
+    const int s = ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
     gap[s] = std::min(gap[s], g);
-    nearest(g, rel);
+    if (g < nearest_robot_gap) {
+      nearest_robot_gap = g;
+      nearest_robot_rel = {ahead, left};
+    }
   });
+  if (nearest_robot_gap < reach) {
+    o.obstacle_gap_m = nearest_robot_gap;
+    o.obstacle_direction = nearest_robot_rel;
+  }
   // Walls: east, north, west, south; distance from the centre along the outward normal.
   const double h = c.arena_half_m;
   const double wall_dist[4] = {h - pose.position.x, h - pose.position.y, h + pose.position.x,
                                h + pose.position.y};
-  for (int w = 0; w < 4; ++w) {
+  const double far = h - r - reach;  // most robots see no wall at all
+  const bool near_wall = std::abs(pose.position.x) > far || std::abs(pose.position.y) > far;
+  for (int w = 0; near_wall && w < 4; ++w) {
     const double dist = wall_dist[w];
     if (dist - r >= reach) continue;
     const double normal_rel = wrap_angle(w * 0.5 * kPi - pose.heading_rad);
-    nearest(std::max(0.0, dist - r), normal_rel);
+    if (dist - r < o.obstacle_gap_m) {
+      o.obstacle_gap_m = std::max(0.0, dist - r);
+      o.obstacle_direction = unit(normal_rel);
+    }
     for (int s = 0; s < 4; ++s) {
       // Angle between the wall normal and the nearest ray of sector s.
       const double off = std::abs(wrap_angle(normal_rel - kEyeOffsets[s]));

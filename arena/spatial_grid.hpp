@@ -53,18 +53,19 @@ class DynamicGrid {
   DynamicGrid(double half_extent, double min_cell)
       : geom_(half_extent, min_cell), head_(geom_.cell_count(), -1) {}
 
-  void rebuild(const std::vector<Vec2>& points) {
-    for (int c : used_) head_[c] = -1;
-    used_.clear();
-    next_.assign(points.size(), -1);
-    // Insert in reverse so that each cell's list runs in increasing index order.
-    for (int i = static_cast<int>(points.size()) - 1; i >= 0; --i) {
-      const int c = geom_.cell_of(points[i]);
-      if (head_[c] < 0) used_.push_back(c);
-      next_[i] = head_[c];
-      head_[c] = i;
-    }
+  // Indexes the points (any type with a .position or a Vec2, via `position_of`).
+  template <typename T, typename PositionOf>
+  void rebuild(const std::vector<T>& items, PositionOf&& position_of) {
+    points_.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) points_[i] = position_of(items[i]);
+    index();
   }
+  void rebuild(const std::vector<Vec2>& points) {
+    points_ = points;
+    index();
+  }
+  // The indexed position of point i (as it was at the last rebuild).
+  Vec2 point(std::size_t i) const { return points_[i]; }
 
   template <typename F>
   void for_each_near(Vec2 p, double r, F&& f) const {
@@ -74,7 +75,21 @@ class DynamicGrid {
   }
 
  private:
+  void index() {
+    for (int c : used_) head_[c] = -1;
+    used_.clear();
+    next_.assign(points_.size(), -1);
+    // Insert in reverse so that each cell's list runs in increasing index order.
+    for (int i = static_cast<int>(points_.size()) - 1; i >= 0; --i) {
+      const int c = geom_.cell_of(points_[i]);
+      if (head_[c] < 0) used_.push_back(c);
+      next_[i] = head_[c];
+      head_[c] = i;
+    }
+  }
+
   GridGeometry geom_;
+  std::vector<Vec2> points_;
   std::vector<int> head_;
   std::vector<int> next_;
   std::vector<int> used_;

@@ -32,7 +32,7 @@ std::vector<RobotPose> place_robots(const WorldConfig& c, int robots, Rng& rng) 
       });
       if (ok) {
         placed.push_back(p);
-        poses.push_back({p, rng.uniform(-kPi, kPi)});
+        poses.push_back(RobotPose::at(p, rng.uniform(-kPi, kPi)));
         grid.rebuild(placed);
       }
     }
@@ -46,8 +46,12 @@ World::World(const WorldSetup& s)
       distribution_(s.distribution),
       pheromones_(s.config->arena_half_m, s.pheromone_decay_per_s, s.config->pheromone_min_weight,
                   s.config->ticks_per_second),
-      robot_grid_(s.config->arena_half_m,
-                  2 * s.config->robot_radius_m + s.config->range_reach_m) {
+      // Cells twice the widest query (range sensing, or contacts one step apart), so that a
+      // look-up visits at most 2 x 2 cells.
+      neighbours_(s.config->arena_half_m,
+                  2 * std::max(2 * s.config->robot_radius_m + s.config->range_reach_m,
+                               2 * s.config->robot_radius_m +
+                                   2 * s.config->max_wheel_speed_mps * s.config->dt_s())) {
   if (s.robots < 1) fail("the swarm needs at least one robot, got {}", s.robots);
   Rng layout_rng(derive_seed(s.trial_seed, {kTagLayout}));
   seeds_ = place_seeds(*config_, *distribution_, layout_rng);
@@ -59,8 +63,8 @@ World::World(const WorldSetup& s)
   picked_up_.assign(s.robots, 0);
   delivered_.assign(s.robots, 0);
   wheels_.resize(s.robots);
-  robot_points_.resize(s.robots);
   physics_ = make_physics_engine(s.physics, *config_, poses_);
+  index_robots();
 }
 
 void World::step(std::span<const RobotCommand> commands) {
@@ -80,13 +84,18 @@ void World::step(std::span<const RobotCommand> commands) {
       pheromones_.lay(c.pheromone_point, tick_);
     }
   }
-  physics_->step(poses_, wheels_);
+  physics_->step(poses_, wheels_, neighbours_);
+  index_robots();
   ++tick_;
   pick_up_and_deliver();
   pheromones_.expire(tick_);
 #if !defined(NDEBUG) || defined(FORAGE_CHECK_INVARIANTS)
   if (!conservation_holds()) throw std::logic_error("seed conservation violated");
 #endif
+}
+
+void World::index_robots() {
+  neighbours_.rebuild(poses_, [](const RobotPose& p) { return p.position; });
 }
 
 void World::pick_up_and_deliver() {

@@ -72,6 +72,7 @@ class World {
 
  private:
   void pick_up_and_deliver();
+  void index_robots();
   void sense_range(int robot, RobotObservation& o) const;
 
   const WorldConfig* config_;
@@ -87,9 +88,9 @@ class World {
   std::vector<SeedEvent> events_;
   PheromoneField pheromones_;
   std::unique_ptr<PhysicsEngine> physics_;
-  // For the range sensors: rebuilt by observe() when they are asked for.
-  mutable DynamicGrid robot_grid_;
-  mutable std::vector<Vec2> robot_points_;
+  // The robots' positions at the start of the tick: the range sensors' look-up and the
+  // kinematic engine's broad phase. Rebuilt once per tick, after the robots move.
+  DynamicGrid neighbours_;
   int64_t tick_ = 0;
   int pickups_ = 0;
   int deliveries_ = 0;

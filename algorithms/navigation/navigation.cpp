@@ -44,14 +44,16 @@ RobotCommand Navigator::turn_toward(double heading_error) const {
 
 bool Navigator::obstacle_in_the_way(const RobotObservation& o, bool toward_target) const {
   if (!std::isfinite(o.obstacle_gap_m)) return false;
-  if (std::abs(o.obstacle_bearing_rad) >= p_->avoid_angle_rad) return false;
+  // Within the avoidance angle of straight ahead, tested without trigonometry.
+  const Vec2 d = o.obstacle_direction;
+  if (!(d.x > 0 && std::abs(d.y) < std::tan(p_->avoid_angle_rad) * d.x)) return false;
   // An obstacle beyond the target does not block the way to it.
   return !toward_target || o.obstacle_gap_m < distance(o.position, target_);
 }
 
 RobotCommand Navigator::start_avoiding(const RobotObservation& o) {
   // Turn away: 37.5 degrees plus the obstacle's bearing, to the side away from it.
-  const double b = o.obstacle_bearing_rad;
+  const double b = o.obstacle_bearing_rad();
   const double away = b >= 0 ? -(p_->avoid_angle_rad + b) : (p_->avoid_angle_rad - b);
   heading_goal_ = wrap_angle(o.heading_rad + away);
   mode_ = Mode::avoid_turn;
