@@ -4,6 +4,7 @@
 // the matching angular velocity, then Box2D resolves the contacts.
 #include <box2d/box2d.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "arena/physics.hpp"
@@ -16,7 +17,8 @@ class Box2dEngine final : public PhysicsEngine {
   Box2dEngine(const WorldConfig& c, const std::vector<RobotPose>& initial)
       : world_(b2Vec2(0.0f, 0.0f)),
         separation_(c.wheel_separation_m),
-        dt_(static_cast<float>(c.dt_s())),
+        dt_(c.dt_s()),
+        wall_(static_cast<float>(c.arena_half_m - c.robot_radius_m)),
         velocity_iterations_(c.box2d_velocity_iterations),
         position_iterations_(c.box2d_position_iterations) {
     b2BodyDef wall_def;
@@ -50,15 +52,24 @@ class Box2dEngine final : public PhysicsEngine {
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
             const DynamicGrid& /*neighbours: Box2D has its own broad phase*/) override {
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
-      const double v = 0.5 * (wheels[i].left_mps + wheels[i].right_mps);
+      // The velocity that carries the body along the chord of this tick's arc, so that free
+      // motion matches the exact differential-drive path at every tick.
+      const RobotPose free = drive(poses[i], wheels[i], separation_, dt_);
+      const Vec2 chord = (1.0 / dt_) * (free.position - poses[i].position);
       const double omega = (wheels[i].right_mps - wheels[i].left_mps) / separation_;
-      const Vec2 f = poses[i].facing;
-      bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(v * f.x), static_cast<float>(v * f.y)));
+      bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(chord.x), static_cast<float>(chord.y)));
       bodies_[i]->SetAngularVelocity(static_cast<float>(omega));
     }
-    world_.Step(dt_, velocity_iterations_, position_iterations_);
+    world_.Step(static_cast<float>(dt_), velocity_iterations_, position_iterations_);
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
-      const b2Vec2 p = bodies_[i]->GetPosition();
+      b2Vec2 p = bodies_[i]->GetPosition();
+      // Box2D's soft contacts let a body pressed against a wall sink about a centimetre into it;
+      // the walls of the arena are hard.
+      if (std::abs(p.x) > wall_ || std::abs(p.y) > wall_) {
+        p.x = std::clamp(p.x, -wall_, wall_);
+        p.y = std::clamp(p.y, -wall_, wall_);
+        bodies_[i]->SetTransform(p, bodies_[i]->GetAngle());
+      }
       poses[i].position = {p.x, p.y};
       poses[i].heading_rad = wrap_angle(bodies_[i]->GetAngle());
       poses[i].facing = unit(poses[i].heading_rad);
@@ -69,7 +80,8 @@ class Box2dEngine final : public PhysicsEngine {
   b2World world_;
   std::vector<b2Body*> bodies_;
   double separation_;
-  float dt_;
+  double dt_;
+  float wall_;
   int velocity_iterations_;
   int position_iterations_;
 };

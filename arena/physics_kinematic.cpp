@@ -30,7 +30,7 @@ class KinematicEngine final : public PhysicsEngine {
     // A robot moves at most a few millimetres a tick, so contacts are shallow: a few relaxation
     // passes over this tick's contacts settle even a crowd at the nest. A contact that a push
     // creates is found next tick.
-    constexpr int kPasses = 4;
+    constexpr int kPasses = 12;
     for (int pass = 0; pass < kPasses && relax_contacts(poses); ++pass) {
     }
   }

@@ -52,17 +52,26 @@ World::World(const WorldSetup& s)
                   2 * std::max(2 * s.config->robot_radius_m + s.config->range_reach_m,
                                2 * s.config->robot_radius_m +
                                    2 * s.config->max_wheel_speed_mps * s.config->dt_s())) {
-  if (s.robots < 1) fail("the swarm needs at least one robot, got {}", s.robots);
-  Rng layout_rng(derive_seed(s.trial_seed, {kTagLayout}));
-  seeds_ = place_seeds(*config_, *distribution_, layout_rng);
+  if (s.seeds) {
+    seeds_ = *s.seeds;
+  } else {
+    Rng layout_rng(derive_seed(s.trial_seed, {kTagLayout}));
+    seeds_ = place_seeds(*config_, *distribution_, layout_rng);
+  }
   seed_state_.assign(seeds_.size(), SeedState::ground);
   seed_grid_ = StaticGrid(config_->arena_half_m, 0.25, seeds_);
-  Rng start_rng(derive_seed(s.trial_seed, {kTagStart}));
-  poses_ = place_robots(*config_, s.robots, start_rng);
-  carrying_.assign(s.robots, -1);
-  picked_up_.assign(s.robots, 0);
-  delivered_.assign(s.robots, 0);
-  wheels_.resize(s.robots);
+  if (s.poses) {
+    poses_ = *s.poses;
+  } else {
+    if (s.robots < 1) fail("the swarm needs at least one robot, got {}", s.robots);
+    Rng start_rng(derive_seed(s.trial_seed, {kTagStart}));
+    poses_ = place_robots(*config_, s.robots, start_rng);
+  }
+  const std::size_t n = poses_.size();
+  carrying_.assign(n, -1);
+  picked_up_.assign(n, 0);
+  delivered_.assign(n, 0);
+  wheels_.resize(n);
   physics_ = make_physics_engine(s.physics, *config_, poses_);
   index_robots();
 }

@@ -31,6 +31,10 @@ struct WorldSetup {
   uint64_t trial_seed = 0;  // the environment: seed layout and start poses
   PhysicsKind physics = PhysicsKind::kinematic;
   double pheromone_decay_per_s = 0.0382;
+  // Scripted worlds (tests, hand-made scenes): given seeds and start poses replace the drawn
+  // ones. The robot count is then poses->size().
+  const std::vector<Vec2>* seeds = nullptr;
+  const std::vector<RobotPose>* poses = nullptr;
 };
 
 class World {

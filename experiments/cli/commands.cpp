@@ -1,7 +1,12 @@
 #include "experiments/cli/commands.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "common/error.hpp"
 
@@ -16,6 +21,15 @@ int run_command_line(int argc, char** argv) {
   add_bench_command(app);
   add_compare_command(app);
   add_neat_command(app);
+  // CLI11 would only say "a subcommand is required" for a mistyped one.
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  if (argc > 1 && argv[1][0] != '-' &&
+      std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    std::fprintf(stderr, "forage: error: unknown command '%s' (expected one of: %s)\n", argv[1],
+                 fmt::format("{}", fmt::join(names, ", ")).c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "test_helpers.hpp"
+
+namespace forage {
+namespace {
+
+using testing::run_forage;
+
+std::string temp_file(const std::string& name, const std::string& contents) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << contents;
+  return path;
+}
+
+void expect_user_error(const std::string& args, const std::string& fragment) {
+  const auto r = run_forage(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("forage: error: ", 0), 0u) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(Cli, HelpListsTheSubcommands) {
+  const auto r = run_forage("--help");
+  EXPECT_EQ(r.status, 0);
+  for (const char* sub : {"run", "bench", "compare"}) EXPECT_NE(r.out.find(sub), std::string::npos);
+}
+
+TEST(Cli, RunJsonIsParseableAndRepeatable) {
+  const std::string args = "run -a random -d random -n 4 -s 12 -k 2 --duration 60 --json";
+  const auto a = run_forage(args), b = run_forage(args);
+  ASSERT_EQ(a.status, 0) << a.err;
+  auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  for (const char* key : {"algorithm", "distribution", "robots", "seed", "trials", "physics",
+                          "seeds_total", "seeds_collected_mean", "percent_collected_mean",
+                          "percent_collected_std", "fitness_mean", "ticks", "wall_seconds"}) {
+    EXPECT_TRUE(ja.contains(key)) << key;
+  }
+  EXPECT_EQ(ja["seeds_total"], 256);
+  EXPECT_EQ(ja["ticks"], 2 * 60 * 16);
+  ja.erase("wall_seconds");
+  jb.erase("wall_seconds");
+  EXPECT_EQ(ja, jb);
+}
+
+TEST(Cli, BadFlagsAreClearErrors) {
+  expect_user_error("run -a nosuch", "unknown algorithm 'nosuch'");
+  expect_user_error("run -d spiral", "unknown distribution 'spiral'");
+  expect_user_error("run --physics ode", "unknown physics engine 'ode'");
+  expect_user_error("run -n 0", "--robots");
+  expect_user_error("run -n 1000000000", "--robots");
+  expect_user_error("run --duration -5", "--duration");
+  expect_user_error("run --duration 0.0 --duration -1", "--duration");
+  expect_user_error("run -s -3", "--seed");
+  expect_user_error("run -k 0", "--trials");
+  expect_user_error("run --set nonsense", "key=value");
+  expect_user_error("run --set speed=3", "no setting 'speed'");
+  expect_user_error("run --set step_m=abc", "not a number");
+  expect_user_error("bench --seconds 0", "--seconds");
+  expect_user_error("run --bogus", "bogus");
+  expect_user_error("frobnicate", "frobnicate");
+}
+
+TEST(Cli, BadConfigFilesAreClearErrors) {
+  expect_user_error("run --config /nonexistent.toml", "/nonexistent.toml: no such file");
+  const auto syntax = temp_file("syntax.toml", "[world\nrobot_radius_m = 1\n");
+  expect_user_error("run --config " + syntax, "syntax.toml: line 1");
+  const auto unknown = temp_file("unknown.toml", "[world]\nrobot_radius = 0.1\n");
+  expect_user_error("run --config " + unknown, "world.robot_radius: unknown key");
+  const auto range = temp_file("range.toml", "[world]\nrobot_radius_m = -3\n");
+  expect_user_error("run --config " + range, "world.robot_radius_m: must be in");
+  const auto type = temp_file("type.toml", "[world]\nduration_s = \"long\"\n");
+  expect_user_error("run --config " + type, "world.duration_s: must be a number");
+  const auto nan = temp_file("nan.toml", "[world]\nduration_s = nan\n");
+  expect_user_error("run --config " + nan, "world.duration_s: must be a finite number");
+  const auto binary = temp_file("binary.toml", std::string("\x7f" "ELF\0\0\x01", 7));
+  expect_user_error("run --config " + binary, "binary.toml");
+  const auto top = temp_file("top.toml", "robots = 3\n");
+  expect_user_error("run --config " + top, "robots: unknown key");
+  const auto crowded = temp_file("crowded.toml", "[world]\nplacement_attempts = 50\n[[world.distributions]]\nname = \"dense\"\ncluster_sides = [1]\ncluster_counts = [100000]\n");
+  expect_user_error("run -d dense --config " + crowded, "could not place");
+}
+
+TEST(Cli, AWorldConfigChangesTheWorld) {
+  const auto cfg = temp_file("small.toml",
+                             "[world]\nduration_s = 30\n[[world.distributions]]\nname = \"few\"\n"
+                             "cluster_sides = [2]\ncluster_counts = [3]\n");
+  const auto r = run_forage("run -d few -n 2 --json --config " + cfg);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seeds_total"], 12);
+  EXPECT_EQ(j["ticks"], 30 * 16);
+}
+
+}  // namespace
+}  // namespace forage

@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "arena/seed_layout.hpp"
+#include "common/error.hpp"
+
+namespace forage {
+namespace {
+
+std::vector<Vec2> layout(const std::string& name, uint64_t seed, const WorldConfig& c = {}) {
+  Rng rng(seed);
+  return place_seeds(c, c.distribution(name), rng);
+}
+
+class EveryDistribution : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryDistribution, Has256SeedsInsideBoundsClearOfNestAndEachOther) {
+  const WorldConfig c;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto seeds = layout(GetParam(), seed);
+    ASSERT_EQ(seeds.size(), 256u);
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      EXPECT_LE(std::abs(seeds[i].x), c.seed_bound_m);
+      EXPECT_LE(std::abs(seeds[i].y), c.seed_bound_m);
+      EXPECT_GE(seeds[i].norm(), c.nest_clearance_m);
+      for (std::size_t j = i + 1; j < seeds.size(); ++j) {
+        ASSERT_GE(distance(seeds[i], seeds[j]), c.seed_separation_m - 1e-12);
+      }
+    }
+  }
+}
+
+TEST_P(EveryDistribution, SameSeedSameLayoutOtherSeedOtherLayout) {
+  EXPECT_EQ(layout(GetParam(), 7), layout(GetParam(), 7));
+  EXPECT_NE(layout(GetParam(), 7), layout(GetParam(), 8));
+}
+
+INSTANTIATE_TEST_SUITE_P(Distributions, EveryDistribution,
+                         ::testing::Values("random", "semi-clustered", "clustered"));
+
+// Counts the seeds that have a grid neighbour 0.15 m away: every seed of an 8x8 cluster does.
+int seeds_with_grid_neighbour(const std::vector<Vec2>& seeds) {
+  int n = 0;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    for (std::size_t j = 0; j < seeds.size(); ++j) {
+      if (i != j && std::abs(distance(seeds[i], seeds[j]) - 0.15) < 1e-9) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+TEST(SeedLayout, ClusteredIsFourEightByEightGrids) {
+  const auto seeds = layout("clustered", 3);
+  EXPECT_EQ(seeds_with_grid_neighbour(seeds), 256);
+  // Cluster k occupies seeds [64k, 64k + 64): an 8x8 grid with 0.15 m spacing.
+  for (int k = 0; k < 4; ++k) {
+    const Vec2 origin = seeds[64 * k];
+    for (int i = 0; i < 8; ++i) {
+      for (int j = 0; j < 8; ++j) {
+        const Vec2 s = seeds[64 * k + 8 * i + j];
+        EXPECT_NEAR(s.x - origin.x, 0.15 * i, 1e-9);
+        EXPECT_NEAR(s.y - origin.y, 0.15 * j, 1e-9);
+      }
+    }
+  }
+}
+
+TEST(SeedLayout, SemiClusteredHasSixtyFourSingles) {
+  const auto seeds = layout("semi-clustered", 5);
+  // 64 + 4x16 + 16x4 seeds are in clusters; 64 singles may sit near others only by chance.
+  EXPECT_GE(seeds_with_grid_neighbour(seeds), 192);
+  EXPECT_LT(seeds_with_grid_neighbour(seeds), 256);
+}
+
+TEST(SeedLayout, ImpossibleLayoutIsAnErrorNotALoop) {
+  WorldConfig c;
+  c.placement_attempts = 200;
+  c.distributions.push_back({"packed", {{1, 20000}}});  // 20,000 seeds 0.1 m apart in 96 m^2
+  Rng rng(1);
+  EXPECT_THROW(place_seeds(c, c.distribution("packed"), rng), UserError);
+  c.distributions.push_back({"huge", {{80, 1}}});  // 11.85 m wide
+  EXPECT_THROW(place_seeds(c, c.distribution("huge"), rng), UserError);
+}
+
+TEST(SeedLayout, UnknownDistributionNamesTheKnownOnes) {
+  const WorldConfig c;
+  try {
+    c.distribution("spiral");
+    FAIL();
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("semi-clustered"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace forage

@@ -1,0 +1,152 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "arena/pheromones.hpp"
+#include "arena/world.hpp"
+#include "test_helpers.hpp"
+
+namespace forage {
+namespace {
+
+using testing::scripted_world;
+
+const RobotCommand kStop{};
+
+TEST(World, PickupDeliveryAndFitness) {
+  const WorldConfig c;
+  // A seed 1 m east of the nest; the robot drives west from just beyond it.
+  auto w = scripted_world(c, {{1.0, 0.0}}, {RobotPose::at({1.05, 0.0}, kPi)});
+  std::vector<RobotCommand> west{{0.16, 0.16, LayPheromone::no, {}}};
+  w->step(west);  // within 0.09 m: picked up during the first tick
+  EXPECT_EQ(w->pickups(), 1);
+  EXPECT_EQ(w->carried_seed(0), 0);
+  EXPECT_EQ(w->seed_state(0), SeedState::carried);
+  EXPECT_EQ(w->fitness(), 1.0);
+  EXPECT_FALSE(w->all_delivered());
+  int ticks = 1;
+  while (w->deliveries() == 0 && ticks < 16 * 20) {
+    w->step(west);
+    ++ticks;
+    ASSERT_TRUE(w->conservation_holds());
+  }
+  EXPECT_EQ(w->deliveries(), 1);
+  // Delivered once the centre is inside the 0.25 m nest: 1.05 - 0.25 = 0.80 m at 0.01 m/tick.
+  EXPECT_EQ(ticks, 80);
+  EXPECT_EQ(w->last_delivery_tick(), 80);
+  EXPECT_EQ(w->fitness(), 3.0);
+  EXPECT_TRUE(w->all_delivered());
+  EXPECT_EQ(w->carried_seed(0), -1);
+}
+
+TEST(World, PicksTheNearestSeedAndAtMostOne) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {{2.0, 2.0}, {2.04, 2.0}, {2.08, 2.0}}, {RobotPose::at({2.05, 2.0}, 0)});
+  std::vector<RobotCommand> stop{kStop};
+  w->step(stop);
+  EXPECT_EQ(w->carried_seed(0), 1);
+  EXPECT_EQ(w->pickups(), 1);
+  w->step(stop);
+  EXPECT_EQ(w->pickups(), 1);
+}
+
+TEST(World, SeedJustOutOfReachIsNotPickedUp) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {{2.0, 2.0}}, {RobotPose::at({2.0901, 2.0}, 0)});
+  std::vector<RobotCommand> stop{kStop};
+  w->step(stop);
+  EXPECT_EQ(w->pickups(), 0);
+}
+
+TEST(World, ConservationHoldsThroughAWholeTrial) {
+  const WorldConfig c;
+  WorldSetup s;
+  s.config = &c;
+  s.distribution = &c.distribution("clustered");
+  s.robots = 10;
+  s.trial_seed = 42;
+  World w(s);
+  Rng rng(1);
+  std::vector<RobotCommand> cmd(10);
+  for (int t = 0; t < 16 * 300; ++t) {
+    for (auto& k : cmd) k = {rng.uniform(-0.16, 0.16), rng.uniform(-0.16, 0.16), LayPheromone::no, {}};
+    w.step(cmd);
+    ASSERT_TRUE(w.conservation_holds());
+  }
+  EXPECT_EQ(w.seed_count(), 256);
+}
+
+TEST(World, NonFiniteWheelSpeedsStopTheRobot) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {}, {RobotPose::at({0.5, 0.5}, 0)});
+  std::vector<RobotCommand> bad{{NAN, INFINITY, LayPheromone::at_point, {NAN, 0}}};
+  w->step(bad);
+  EXPECT_EQ(w->poses()[0].position, (Vec2{0.5, 0.5}));
+  EXPECT_EQ(w->pheromones().size(), 0u);
+}
+
+TEST(Pheromones, LayingHereRespectsTheClearance) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {}, {RobotPose::at({1, 1}, 0)});
+  std::vector<RobotCommand> lay{{0.16, 0.16, LayPheromone::here, {}}};
+  for (int t = 0; t < 10; ++t) w->step(lay);  // 0.1 m of driving
+  // Laid at x = 1.00 and 1.06: at 1.05 the first marker is still within 0.05 m.
+  EXPECT_EQ(w->pheromones().size(), 2u);
+  std::vector<RobotCommand> at{{0, 0, LayPheromone::at_point, {3, 3}}};
+  w->step(at);
+  w->step(at);  // at_point ignores the clearance (CPFA marks remembered sites)
+  EXPECT_EQ(w->pheromones().size(), 4u);
+}
+
+TEST(Pheromones, DecayAndExpiry) {
+  // lambda = 0.0382 / s: weight exp(-lambda t); gone once <= 0.001, after ln(1000) / lambda s.
+  PheromoneField f(5.0, 0.0382, 0.001, 16);
+  f.lay({1, 1}, 0);
+  f.lay({2, 2}, 160);
+  EXPECT_NEAR(f.weight(0, 16 * 100), std::exp(-3.82), 1e-12);
+  const int64_t life = static_cast<int64_t>(std::ceil(std::log(1000.0) / 0.0382 * 16));
+  EXPECT_EQ(f.lifetime_ticks(), life);
+  f.expire(life - 1);
+  EXPECT_EQ(f.size(), 2u);
+  EXPECT_TRUE(f.any_within({1.05, 1}, 0.1));
+  f.expire(life);
+  EXPECT_EQ(f.size(), 1u);
+  EXPECT_FALSE(f.any_within({1.05, 1}, 0.1));
+  EXPECT_TRUE(f.any_within({2, 2.09}, 0.1));
+  EXPECT_EQ(f.serial(0), 1);
+  EXPECT_LE(f.weight(0, 160 + life), 0.001);
+}
+
+TEST(Pheromones, ZeroDecayNeverExpires) {
+  PheromoneField f(5.0, 0.0, 0.001, 16);
+  f.lay({1, 1}, 0);
+  f.expire(int64_t{1} << 40);
+  EXPECT_EQ(f.size(), 1u);
+  EXPECT_EQ(f.weight(0, 1000000), 1.0);
+}
+
+TEST(StartPoses, InsideTheStartSquareAndApart) {
+  const WorldConfig c;
+  for (int n : {1, 6, 30, 60}) {
+    Rng rng(n);
+    const auto poses = place_robots(c, n, rng);
+    ASSERT_EQ(static_cast<int>(poses.size()), n);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_LE(std::abs(poses[i].position.x), c.start_half_m);
+      EXPECT_LE(std::abs(poses[i].position.y), c.start_half_m);
+      for (int j = i + 1; j < n; ++j) {
+        EXPECT_GE(distance(poses[i].position, poses[j].position), 2 * c.robot_radius_m);
+      }
+    }
+  }
+}
+
+TEST(StartPoses, ALargeSwarmGetsALargerSquare) {
+  const WorldConfig c;
+  Rng rng(1);
+  const auto poses = place_robots(c, 1000, rng);
+  EXPECT_EQ(poses.size(), 1000u);
+}
+
+}  // namespace
+}  // namespace forage
