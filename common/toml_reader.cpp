@@ -26,6 +26,13 @@ TomlReader TomlReader::from_string(std::string_view text, std::string source_nam
   }
 }
 
+TomlReader TomlReader::from_table(toml::table table, std::string source_name) {
+  auto root = std::make_shared<const toml::table>(std::move(table));
+  const toml::table* t = root.get();
+  return TomlReader(std::move(root), t, std::make_shared<const std::string>(std::move(source_name)),
+                    "");
+}
+
 TomlReader TomlReader::from_file(const std::filesystem::path& path) {
   return from_string(read_file(path), path.string());
 }

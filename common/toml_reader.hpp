@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include <toml++/toml.hpp>
+#include <toml++/toml.h>
 
 namespace forage {
 
@@ -19,6 +19,9 @@ class TomlReader {
   // Parses a file; a syntax error is a UserError with the line and column.
   static TomlReader from_file(const std::filesystem::path& path);
   static TomlReader from_string(std::string_view text, std::string source_name);
+  // Wraps an already built table (e.g. converted from a JSON checkpoint) so that it gets the
+  // same validation and messages as a file.
+  static TomlReader from_table(toml::table table, std::string source_name);
 
   // Each getter leaves `value` unchanged when the key is absent and returns whether it was there.
   bool get(std::string_view key, double& value, double lo, double hi);

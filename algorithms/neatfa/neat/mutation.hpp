@@ -1,0 +1,40 @@
+#pragma once
+// Mutations of a genome, and the initial genomes. Structural mutations take their innovation
+// numbers and node ids from the generation's InnovationTracker.
+#include "algorithms/neatfa/neat/config.hpp"
+#include "algorithms/neatfa/neat/genome.hpp"
+#include "algorithms/neatfa/neat/innovation.hpp"
+#include "common/rng.hpp"
+
+namespace forage::neat {
+
+// Number of input, bias and output nodes (ids 0..n-1).
+int fixed_node_count(const Config& c);
+// The tracker at the start of a run: node ids after the fixed nodes and, for the
+// random-hidden start, after the initial hidden nodes' reserved ids.
+InnovationTracker initial_tracker(const Config& c);
+// One initial genome (id 0; the caller numbers it). The same structure gets the same
+// innovation numbers in every initial genome.
+Genome initial_genome(const Config& c, Rng& rng, InnovationTracker& tracker);
+
+// The paper's scheme: add-node with its probability, else add-link, else weight mutation
+// (and enable toggling).
+void mutate(Genome& g, const Config& c, Rng& rng, InnovationTracker& tracker);
+
+// Each weight perturbed by U(-power, power) or, with weight_replace_prob, replaced by one.
+void mutate_weights(Genome& g, const Config& c, Rng& rng);
+// Splits a random enabled connection a -> b into a -> new (weight 1) and new -> b (the old
+// weight); the old one is disabled. False if there is no enabled connection.
+bool mutate_add_node(Genome& g, Rng& rng, InnovationTracker& tracker);
+// Adds a connection between a random pair not yet connected, with a weight in
+// (-weight_init_range, weight_init_range). Without allow_recurrent, a pair that would close a
+// cycle (over all connections, enabled or not) is rejected; without allow_self_loops, from ==
+// to is. False when add_link_attempts random pairs all failed.
+bool mutate_add_link(Genome& g, const Config& c, Rng& rng, InnovationTracker& tracker);
+// Flips the enabled bit of a random connection.
+void mutate_toggle_enable(Genome& g, Rng& rng);
+
+// Inserts keeping connections sorted by innovation.
+void insert_connection(Genome& g, const ConnectionGene& c);
+
+}  // namespace forage::neat
