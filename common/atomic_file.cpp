@@ -29,7 +29,11 @@ void write_all(int fd, std::string_view data, const std::filesystem::path& path)
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  std::string tmpl = (dir / ("." + path.filename().string() + ".tmpXXXXXX")).string();
+  // Appended piecewise: "." + name + ... trips GCC 12's false -Wrestrict positive.
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmpXXXXXX";
+  std::string tmpl = (dir / name).string();
   const int fd = ::mkstemp(tmpl.data());
   if (fd < 0) fail("{}: cannot create a temporary file: {}", path.string(), std::strerror(errno));
   try {

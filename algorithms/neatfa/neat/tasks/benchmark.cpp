@@ -1,0 +1,96 @@
+#include "algorithms/neatfa/neat/tasks/benchmark.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <vector>
+
+#include "algorithms/neatfa/neat/evolution.hpp"
+#include "common/parallel.hpp"
+
+namespace forage::neat::tasks {
+namespace {
+
+// Evaluates in population order on the calling thread, remembering which genomes solved.
+class SolvingEvaluator final : public Evaluator {
+ public:
+  explicit SolvingEvaluator(const TaskFunction& task) : task_(task) {}
+  void evaluate(std::span<const Genome> genomes, std::span<const uint64_t> seeds,
+                std::span<double> fitness) override {
+    first_solver_ = -1;
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      const Outcome o = task_(genomes[i], seeds[i]);
+      fitness[i] = o.fitness;
+      if (o.solved && first_solver_ < 0) first_solver_ = static_cast<int>(i);
+    }
+  }
+  int first_solver() const { return first_solver_; }
+
+ private:
+  const TaskFunction& task_;
+  int first_solver_ = -1;
+};
+
+}  // namespace
+
+RunResult run_until_solved(const Config& c, const TaskFunction& task, int max_generations,
+                           uint64_t seed) {
+  Evolution evo(c, seed);
+  SolvingEvaluator evaluator(task);
+  RunResult r;
+  for (int g = 0; g < max_generations; ++g) {
+    const GenerationStats& st = evo.advance(evaluator);
+    r.generations = g + 1;
+    r.evaluations = st.evaluations;
+    const int solver = evaluator.first_solver();
+    if (solver >= 0) {
+      const Genome& winner = evo.genomes()[solver];
+      r.solved = true;
+      r.evaluations = st.evaluations - static_cast<int64_t>(evo.genomes().size()) + solver + 1;
+      r.hidden_nodes = winner.count(NodeType::kHidden);
+      r.connections = winner.enabled_connections();
+      break;
+    }
+  }
+  return r;
+}
+
+BenchmarkSummary run_benchmark(const Config& c, const TaskFunction& task, int runs,
+                               int max_generations, uint64_t seed, int threads,
+                               const std::function<void(int)>& on_run_done) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<RunResult> results(runs);
+  std::mutex mutex;
+  int done = 0;
+  parallel_for(runs, threads, [&](std::size_t i) {
+    results[i] = run_until_solved(c, task, max_generations, derive_seed(seed, {kTagTrial, i}));
+    std::lock_guard lock(mutex);
+    ++done;
+    if (on_run_done) on_run_done(done);
+  });
+  BenchmarkSummary s;
+  s.runs = runs;
+  s.population = c.population_size;
+  int solved = 0;
+  for (const RunResult& r : results) {
+    s.worst_evaluations = std::max(s.worst_evaluations, r.evaluations);
+    if (!r.solved) {
+      ++s.failures;
+      continue;
+    }
+    ++solved;
+    s.mean_evaluations += static_cast<double>(r.evaluations);
+    s.mean_hidden_nodes += r.hidden_nodes;
+    s.mean_connections += r.connections;
+  }
+  if (solved > 0) {
+    s.mean_evaluations /= solved;
+    s.mean_hidden_nodes /= solved;
+    s.mean_connections /= solved;
+  }
+  s.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+}  // namespace forage::neat::tasks

@@ -1,0 +1,43 @@
+#pragma once
+// Repeated runs of NEAT on a task until solved, summarised as the paper reports them.
+#include <cstdint>
+#include <functional>
+
+#include "algorithms/neatfa/neat/config.hpp"
+#include "algorithms/neatfa/neat/tasks/task.hpp"
+
+namespace forage::neat::tasks {
+
+struct RunResult {
+  bool solved = false;
+  // Genomes evaluated up to and including the first solver (in population order) of the
+  // solving generation, as the original code counts; the whole budget when unsolved.
+  int64_t evaluations = 0;
+  int generations = 0;  // evaluated
+  int hidden_nodes = 0;  // of the first solver
+  int connections = 0;   // enabled, of the first solver
+};
+
+struct BenchmarkSummary {
+  int runs = 0;
+  int population = 0;
+  double mean_evaluations = 0;  // over solved runs
+  int64_t worst_evaluations = 0;  // an unsolved run counts its whole budget
+  int failures = 0;
+  double mean_hidden_nodes = 0;  // of the solutions
+  double mean_connections = 0;
+  double wall_seconds = 0;
+};
+
+// One run: generations until a genome solves the task, at most max_generations.
+RunResult run_until_solved(const Config& c, const TaskFunction& task, int max_generations,
+                           uint64_t seed);
+
+// `runs` runs with seeds derived from `seed`, spread over `threads` threads (one run per
+// thread at a time, so results do not depend on the thread count). `on_run_done(done)` is
+// called (serialised) after each run.
+BenchmarkSummary run_benchmark(const Config& c, const TaskFunction& task, int runs,
+                               int max_generations, uint64_t seed, int threads,
+                               const std::function<void(int)>& on_run_done = {});
+
+}  // namespace forage::neat::tasks

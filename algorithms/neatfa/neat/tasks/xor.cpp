@@ -1,0 +1,32 @@
+#include "algorithms/neatfa/neat/tasks/xor.hpp"
+
+#include <cmath>
+
+#include "algorithms/neatfa/neat/network.hpp"
+
+namespace forage::neat::tasks {
+
+Config xor_config() { return Config::paper(2, 1); }
+
+Outcome evaluate_xor(const Genome& g, const Config& c) {
+  static constexpr float kIn[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
+  static constexpr bool kTarget[4] = {false, true, true, false};
+  const Network net(g, c.activation,
+                    c.allow_recurrent ? NetworkMode::kRecurrent : NetworkMode::kFeedForward);
+  NetworkState state(net, 4);
+  for (int p = 0; p < 4; ++p) {
+    state.inputs()(p, 0) = kIn[p][0];
+    state.inputs()(p, 1) = kIn[p][1];
+  }
+  net.step(state);
+  double error = 0;
+  bool solved = true;
+  for (int p = 0; p < 4; ++p) {
+    const double out = state.outputs()(p, 0);
+    error += std::abs(out - (kTarget[p] ? 1.0 : 0.0));
+    solved = solved && ((out >= 0.5) == kTarget[p]);
+  }
+  return {(4.0 - error) * (4.0 - error), solved};
+}
+
+}  // namespace forage::neat::tasks
