@@ -1,7 +1,9 @@
 add_library(forage_common
   atomic_file.cpp
+  evaluation.cpp
   parallel.cpp
   progress.cpp
+  settings.cpp
   toml_reader.cpp
 )
 target_include_directories(forage_common PUBLIC ${PROJECT_SOURCE_DIR})
