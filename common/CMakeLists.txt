@@ -1,6 +1,7 @@
 add_library(forage_common
   atomic_file.cpp
   evaluation.cpp
+  interrupt.cpp
   parallel.cpp
   progress.cpp
   settings.cpp

@@ -1,5 +1,8 @@
 add_subdirectory(neat)
-# Placeholder until the NeatFA controller lands: algorithms/CMakeLists.txt links every
-# algorithm folder's forage_algo_<folder>.
-add_library(forage_algo_neatfa INTERFACE)
-target_link_libraries(forage_algo_neatfa INTERFACE forage_neat)
+add_library(forage_algo_neatfa
+  neatfa.cpp
+  neatfa_evolution.cpp
+)
+target_link_libraries(forage_algo_neatfa PUBLIC forage_arena forage_neat)
+# The default genome (the committed general controller) is found in the source tree.
+target_compile_definitions(forage_algo_neatfa PRIVATE FORAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

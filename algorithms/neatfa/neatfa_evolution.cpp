@@ -1,0 +1,292 @@
+#include "algorithms/neatfa/neatfa_evolution.hpp"
+
+#include <cstdio>
+#include <mutex>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "algorithms/neatfa/neat/checkpoint.hpp"
+#include "algorithms/neatfa/neat/evolution.hpp"
+#include "algorithms/neatfa/neat/genome_io.hpp"
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/interrupt.hpp"
+#include "common/progress.hpp"
+#include "common/rng.hpp"
+#include "common/toml_reader.hpp"
+
+namespace forage {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr uint64_t kFinalEvaluation = 0xF1A1;  // tag of the champion's fresh environments
+
+// NEAT's Evaluator over an EvaluationBackend: genomes travel as JSON payloads, fitness comes
+// back as text with round-trip precision, so every backend gives the same numbers.
+class BackendEvaluator final : public neat::Evaluator {
+ public:
+  BackendEvaluator(EvaluationBackend& backend, Job job) : backend_(backend), job_(std::move(job)) {}
+
+  void evaluate(std::span<const neat::Genome> genomes, std::span<const uint64_t> seeds,
+                std::span<double> fitness) override {
+    std::vector<std::string> payloads;
+    payloads.reserve(genomes.size());
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      payloads.push_back(json{{"genome", neat::genome_to_json(genomes[i])}, {"seed", seeds[i]}}.dump());
+    }
+    const auto results = backend_.run(job_, payloads);
+    for (std::size_t i = 0; i < genomes.size(); ++i) fitness[i] = std::stod(results[i]);
+  }
+
+ private:
+  EvaluationBackend& backend_;
+  Job job_;
+};
+
+struct HistoryRow {
+  int generation;
+  double best, mean;
+  int species;
+  double nodes, connections;
+  int64_t evaluations;
+};
+
+std::string generations_csv(const std::vector<HistoryRow>& rows) {
+  std::string s = "generation,best,mean,species,mean_nodes,mean_connections,evaluations\n";
+  for (const auto& r : rows) {
+    s += fmt::format("{},{:.17g},{:.17g},{},{:.17g},{:.17g},{}\n", r.generation, r.best, r.mean,
+                     r.species, r.nodes, r.connections, r.evaluations);
+  }
+  return s;
+}
+
+json row_to_json(const HistoryRow& r) {
+  return {r.generation, r.best, r.mean, r.species, r.nodes, r.connections, r.evaluations};
+}
+
+HistoryRow row_from_json(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 7) fail("{}: history row must be an array of 7 numbers", where);
+  for (const auto& v : j) {
+    if (!v.is_number()) fail("{}: history row must be an array of 7 numbers", where);
+  }
+  return {j[0].get<int>(), j[1].get<double>(), j[2].get<double>(), j[3].get<int>(),
+          j[4].get<double>(), j[5].get<double>(), j[6].get<int64_t>()};
+}
+
+// The run's state beyond NEAT's own: what the output folder is rebuilt from.
+struct RunState {
+  std::vector<HistoryRow> history;
+  std::vector<double> wall_seconds;  // per generation, cumulative
+  neat::Genome champion;
+  double champion_fitness = -1;
+  int champion_generation = -1;
+};
+
+void write_outputs(const fs::path& out, const NeatfaEvolutionConfig& c, const neat::Evolution& evo,
+                   const RunState& r) {
+  neat::save_genome(r.champion, out / "champion.json");
+  write_file_atomically(out / "champion.dot", neat::genome_to_dot(r.champion));
+  write_file_atomically(out / "generations.csv", generations_csv(r.history));
+  std::string timing = "generation,wall_seconds\n";
+  for (std::size_t g = 0; g < r.wall_seconds.size(); ++g) {
+    timing += fmt::format("{},{:.3f}\n", g, r.wall_seconds[g]);
+  }
+  write_file_atomically(out / "timing.csv", timing);
+  json history = json::array(), wall = json::array();
+  for (const auto& row : r.history) history.push_back(row_to_json(row));
+  for (double w : r.wall_seconds) wall.push_back(w);
+  const json ck{{"format", "forage-neatfa-checkpoint"},
+                {"version", 1},
+                {"config_text", c.text},
+                {"neat", evo.checkpoint()},
+                {"history", history},
+                {"wall_seconds", wall},
+                {"champion", neat::genome_to_json(r.champion)},
+                {"champion_fitness", r.champion_fitness},
+                {"champion_generation", r.champion_generation}};
+  // Last: a checkpoint never refers to outputs that were not written.
+  write_file_atomically(out / "checkpoint.json", ck.dump());
+}
+
+std::pair<neat::Evolution, RunState> load_run(const fs::path& out, const NeatfaEvolutionConfig& c) {
+  const fs::path path = out / "checkpoint.json";
+  const std::string where = path.string();
+  const json ck = neat::parse_json(read_file(path), where);
+  if (!ck.is_object() || ck.value("format", "") != "forage-neatfa-checkpoint") {
+    fail("{}: not a forage NeatFA checkpoint", where);
+  }
+  if (neat::json_field::integer(ck, "version", where) != 1) fail("{}: unsupported version", where);
+  if (neat::json_field::string(ck, "config_text", where) != c.text) {
+    fail("{}: the run was started with a different configuration ({}/config.toml)", where,
+         out.string());
+  }
+  RunState r;
+  const auto& history = neat::json_field::array(ck, "history", where);
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    r.history.push_back(row_from_json(history[i], fmt::format("{}: history[{}]", where, i)));
+  }
+  for (const auto& w : neat::json_field::array(ck, "wall_seconds", where)) {
+    if (!w.is_number()) fail("{}: wall_seconds must hold numbers", where);
+    r.wall_seconds.push_back(w.get<double>());
+  }
+  r.champion = neat::genome_from_json(neat::json_field::member(ck, "champion", where), where + ": champion");
+  r.champion_fitness = neat::json_field::number(ck, "champion_fitness", where);
+  r.champion_generation = static_cast<int>(neat::json_field::integer(ck, "champion_generation", where));
+  neat::Evolution evo(neat::checkpoint_from_json(neat::json_field::member(ck, "neat", where), where + ": neat"));
+  if (static_cast<int>(r.history.size()) != evo.generation() + 1 ||
+      r.wall_seconds.size() != r.history.size()) {
+    fail("{}: history does not match generation {}", where, evo.generation());
+  }
+  return {std::move(evo), std::move(r)};
+}
+
+void write_final_evaluation(const fs::path& out, const NeatfaEvolutionConfig& c, const RunState& r) {
+  const auto trials = neatfa_final_trials(c);
+  auto algorithm = make_neatfa(r.champion, c.controller, c.world, "champion");
+  const BatchSetup setup{&c.world, c.robots, c.physics, 0};
+  const auto results = run_trials(*algorithm, setup, trials, 1, static_cast<int>(trials.size()));
+  std::string csv = "trial,seed,distribution,robots,pickups,deliveries,fitness,percent_collected,fitness_percent\n";
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const auto& t = results[k];
+    csv += fmt::format("{},{},{},{},{},{},{},{:.17g},{:.17g}\n", k, t.seed, trials[k].distribution->name,
+                       t.robots, t.pickups, t.deliveries, t.fitness, t.percent_collected,
+                       t.fitness_percent);
+  }
+  write_file_atomically(out / "champion-eval.csv", csv);
+}
+
+}  // namespace
+
+NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, const std::string& source) {
+  NeatfaEvolutionConfig c;
+  c.text = text;
+  c.source = source;
+  TomlReader root = TomlReader::from_string(text, source);
+  TomlReader e = root.table("evolution");
+  e.get("seed", c.seed);
+  e.get("generations", c.generations, 1, 100000);
+  e.get("robots", c.robots, 1, 10000);
+  e.get("trials", c.trials, 1, 10000);
+  e.get("final_trials", c.final_trials, 0, 10000);
+  std::string environments = "fresh";
+  e.get_choice("environments", environments, {"fresh", "fixed"});
+  c.fixed_environments = environments == "fixed";
+  std::string physics = "kinematic";
+  e.get_choice("physics", physics, {"kinematic", "box2d"});
+  c.physics = parse_physics(physics);
+  e.get("lay_pheromones", c.controller.lay_pheromones);
+  e.get("distributions", c.distributions);
+  if (c.distributions.empty()) e.error("distributions", "must name at least one distribution");
+  e.finish();
+  TomlReader w = root.table("world");
+  read_world_config(w, c.world);
+  for (const auto& d : c.distributions) {
+    try {
+      c.world.distribution(d);
+    } catch (const UserError& err) {
+      fail("{}: evolution.distributions: {}", source, err.what());
+    }
+  }
+  TomlReader n = root.table("neat");
+  c.neat = neat::read_config(n);
+  if (c.neat.inputs != kNeatInputCount || c.neat.outputs != 3) {
+    fail("{}: neat: NeatFA networks have {} inputs and 3 outputs", source, static_cast<int>(kNeatInputCount));
+  }
+  root.finish();
+  return c;
+}
+
+std::vector<TrialSpec> neatfa_fitness_trials(const NeatfaEvolutionConfig& c, uint64_t genome_seed) {
+  std::vector<TrialSpec> trials;
+  const uint64_t base = c.fixed_environments ? c.seed : genome_seed;
+  for (std::size_t d = 0; d < c.distributions.size(); ++d) {
+    for (int k = 0; k < c.trials; ++k) {
+      trials.push_back({derive_seed(base, {kTagEnvironment, d, static_cast<uint64_t>(k)}),
+                        &c.world.distribution(c.distributions[d])});
+    }
+  }
+  return trials;
+}
+
+double neatfa_fitness(const NeatfaEvolutionConfig& c, const neat::Genome& genome, uint64_t genome_seed) {
+  const auto trials = neatfa_fitness_trials(c, genome_seed);
+  auto algorithm = make_neatfa(genome, c.controller, c.world, "genome");
+  const BatchSetup setup{&c.world, c.robots, c.physics, 0};
+  // All trials of a genome in one lockstep batch: robots x trials lanes per network step.
+  const auto results = run_batch(*algorithm, setup, trials);
+  double sum = 0;
+  for (const auto& r : results) sum += r.fitness;
+  return c.fixed_environments ? sum : sum / static_cast<double>(results.size());
+}
+
+std::vector<TrialSpec> neatfa_final_trials(const NeatfaEvolutionConfig& c) {
+  std::vector<TrialSpec> trials;
+  for (std::size_t d = 0; d < c.distributions.size(); ++d) {
+    for (int k = 0; k < c.final_trials; ++k) {
+      trials.push_back({derive_seed(c.seed, {kFinalEvaluation, d, static_cast<uint64_t>(k)}),
+                        &c.world.distribution(c.distributions[d])});
+    }
+  }
+  return trials;
+}
+
+void register_neatfa_jobs() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    register_job_kind(kNeatfaFitnessJob, [](const std::string& context) -> JobRunner {
+      auto config = std::make_shared<const NeatfaEvolutionConfig>(
+          read_neatfa_evolution_config(context, "evaluation context"));
+      return [config](std::string_view payload) {
+        const json j = neat::parse_json(std::string(payload), "genome payload");
+        const neat::Genome g = neat::genome_from_json(neat::json_field::member(j, "genome", "payload"), "payload");
+        const uint64_t seed = neat::json_field::unsigned_integer(j, "seed", "payload");
+        return fmt::format("{:.17g}", neatfa_fitness(*config, g, seed));
+      };
+    });
+  });
+}
+
+RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const fs::path& out,
+                                EvaluationBackend& backend, bool resume) {
+  register_neatfa_jobs();
+  const bool has_run = fs::exists(out / "checkpoint.json");
+  if (has_run && !resume) {
+    fail("{}: holds a run already (pass --resume to continue it, or choose another --out)", out.string());
+  }
+  if (!has_run && resume) fail("{}: no checkpoint.json to resume from", out.string());
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) fail("{}: cannot create the folder: {}", out.string(), ec.message());
+
+  auto [evo, run] = has_run ? load_run(out, c)
+                            : std::pair{neat::Evolution(c.neat, c.seed), RunState{}};
+  if (!has_run) write_file_atomically(out / "config.toml", c.text);
+  BackendEvaluator evaluator(backend, {kNeatfaFitnessJob, c.text});
+  const double wall_before = run.wall_seconds.empty() ? 0.0 : run.wall_seconds.back();
+  Progress progress(fmt::format("neatfa {} ({})", out.filename().string(), backend.describe()),
+                    c.generations);
+  while (!(evo.evaluated() && evo.generation() >= c.generations - 1)) {
+    const neat::GenerationStats& st = evo.advance(evaluator);
+    run.history.push_back({st.generation, st.best_fitness, st.mean_fitness, st.species,
+                           st.mean_nodes, st.mean_connections, st.evaluations});
+    run.wall_seconds.push_back(wall_before + progress.elapsed_seconds());
+    if (st.best_fitness > run.champion_fitness) {
+      run.champion = st.champion;
+      run.champion_fitness = st.best_fitness;
+      run.champion_generation = st.generation;
+    }
+    write_outputs(out, c, evo, run);
+    progress.update(st.generation + 1, fmt::format("best {:.1f} mean {:.1f} species {}", st.best_fitness,
+                                                   st.mean_fitness, st.species));
+    if (stop_requested() && evo.generation() < c.generations - 1) return RunOutcome::interrupted;
+  }
+  progress.finish(fmt::format("champion {:.1f} (generation {})", run.champion_fitness,
+                              run.champion_generation));
+  if (c.final_trials > 0) write_final_evaluation(out, c, run);
+  return RunOutcome::finished;
+}
+
+}  // namespace forage

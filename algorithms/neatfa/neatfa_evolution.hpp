@@ -1,0 +1,71 @@
+#pragma once
+// The evolution of NeatFA controllers (`forage evolve neatfa`): NEAT over genomes whose fitness
+// is foraging fitness (1 per pick-up + 2 per delivery) of a swarm all running the genome.
+//
+// Fitness modes:
+//  - fresh: the mean over `trials` trials per distribution, each on an environment drawn from
+//    the genome's own seed (experiments 1 and 2, the paper-era code);
+//  - fixed: the sum over `trials` environments per distribution drawn once from the master
+//    seed, the same for every genome of every generation (experiment 3).
+//
+// Files in the output folder, each replaced atomically:
+//   config.toml         the configuration the run was started with
+//   generations.csv     one row per evaluated generation (deterministic: byte-identical for
+//                       any number of threads or processes)
+//   timing.csv          wall-clock seconds per generation (the only non-reproducible output)
+//   champion.json/.dot  the best genome so far
+//   checkpoint.json     everything needed to resume exactly (written after each evaluation)
+//   champion-eval.csv   the champion re-evaluated on fresh environments, once the run is done
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "algorithms/neatfa/neat/config.hpp"
+#include "algorithms/neatfa/neat/genome.hpp"
+#include "algorithms/neatfa/neatfa.hpp"
+#include "arena/config.hpp"
+#include "arena/physics.hpp"
+#include "arena/trial.hpp"
+#include "common/evaluation.hpp"
+
+namespace forage {
+
+struct NeatfaEvolutionConfig {
+  std::string text;    // the TOML text it was read from: the evaluation context
+  std::string source;  // its file name, for messages
+  WorldConfig world;
+  neat::Config neat;
+  uint64_t seed = 1;
+  int generations = 300;
+  int robots = 6;
+  std::vector<std::string> distributions{"semi-clustered"};
+  int trials = 10;
+  bool fixed_environments = false;
+  int final_trials = 10;  // per distribution
+  PhysicsKind physics = PhysicsKind::kinematic;
+  NeatfaOptions controller;
+};
+
+// Reads the [evolution], [neat] and [world] tables; every key is validated.
+NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, const std::string& source);
+
+// The trials genome fitness is measured on.
+std::vector<TrialSpec> neatfa_fitness_trials(const NeatfaEvolutionConfig& c, uint64_t genome_seed);
+double neatfa_fitness(const NeatfaEvolutionConfig& c, const neat::Genome& genome, uint64_t genome_seed);
+
+// The fresh environments the champion is re-evaluated on at the end.
+std::vector<TrialSpec> neatfa_final_trials(const NeatfaEvolutionConfig& c);
+
+enum class RunOutcome { finished, interrupted };
+
+// Runs (or with `resume`, continues) an evolution into `out`. A folder already holding a run is
+// refused without `resume`; a checkpoint whose configuration differs from `c` is refused.
+RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const std::filesystem::path& out,
+                                EvaluationBackend& backend, bool resume);
+
+// The job kind under which genomes are evaluated (registered on first use of this module).
+inline constexpr const char* kNeatfaFitnessJob = "neatfa-fitness";
+void register_neatfa_jobs();
+
+}  // namespace forage
