@@ -1,5 +1,6 @@
 #include "algorithms/registry.hpp"
 
+#include "algorithms/ddsa/ddsa.hpp"
 #include "algorithms/random/random_walk.hpp"
 #include "common/error.hpp"
 
@@ -10,10 +11,14 @@ namespace {
 const AlgorithmEntry kAlgorithms[] = {
     {"random", "correlated random walk that homes when holding a seed (the baseline)",
      make_random_walk},
+    {"ddsa", "deterministic interleaved square spirals around the nest (Fricke et al. 2016)",
+     make_ddsa},
 };
 }  // namespace
 
-std::span<const AlgorithmEntry> algorithm_entries() { return kAlgorithms; }
+std::span<const AlgorithmEntry> algorithm_entries() {
+  return kAlgorithms;
+}
 
 std::vector<std::string> algorithm_names() {
   std::vector<std::string> names;

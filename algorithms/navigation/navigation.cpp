@@ -1,6 +1,7 @@
 #include "algorithms/navigation/navigation.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace forage {
 
@@ -11,6 +12,9 @@ NavigationParams navigation_params_for(const WorldConfig& world) {
   p.area_half_m = world.arena_half_m - world.robot_radius_m;
   return p;
 }
+
+Navigator::Navigator(const NavigationParams& params)
+    : p_(&params), tan_tolerance_(std::tan(params.heading_tolerance_rad)) {}
 
 void Navigator::go_to(Vec2 target, const RobotObservation& o) {
   const double h = p_->area_half_m;
@@ -42,11 +46,32 @@ RobotCommand Navigator::turn_toward(double heading_error) const {
   return {-s, s, LayPheromone::no, {}};
 }
 
-bool Navigator::obstacle_in_the_way(const RobotObservation& o, bool toward_target) const {
+// `limit2`: the squared distance within which an obstacle ahead is in the way.
+bool Navigator::obstacle_in_the_way(const RobotObservation& o, double limit2) const {
   if (!std::isfinite(o.obstacle_gap_m)) return false;
   if (std::abs(o.obstacle_bearing_rad) >= p_->avoid_angle_rad) return false;
-  // An obstacle beyond the target does not block the way to it.
-  return !toward_target || o.obstacle_gap_m < distance(o.position, target_);
+  return o.obstacle_gap_m * o.obstacle_gap_m < limit2;
+}
+
+Vec2 Navigator::heading_vector(double heading_rad) {
+  if (heading_rad != cached_heading_rad_) {
+    cached_heading_rad_ = heading_rad;
+    cached_heading_vector_ = unit(heading_rad);
+  }
+  return cached_heading_vector_;
+}
+
+// With h the heading's unit vector and d the way to the target, the heading error e has
+// cos e ~ h.d and sin e ~ h x d; |e| <= tolerance < pi/2 is h.d > 0 and |h x d| <= tan(tol) h.d.
+RobotCommand Navigator::head_for_target(const RobotObservation& o, Vec2 d) {
+  const Vec2 h = heading_vector(o.heading_rad);
+  const double along = h.dot(d);
+  const double across = h.x * d.y - h.y * d.x;  // positive: the target lies to the left
+  if (along > 0 && std::abs(across) <= tan_tolerance_ * along) {
+    return {p_->drive_speed_mps, p_->drive_speed_mps, LayPheromone::no, {}};
+  }
+  // A target straight behind is an error of -pi (wrap_angle's range): turn right.
+  return turn_toward(across > 0 ? 1.0 : -1.0);
 }
 
 RobotCommand Navigator::start_avoiding(const RobotObservation& o) {
@@ -78,22 +103,27 @@ RobotCommand Navigator::step(const RobotObservation& o) {
       avoid_start_ = o.position;
       [[fallthrough]];
     }
-    case Mode::avoid_drive:
-      if (obstacle_in_the_way(o, false)) return start_avoiding(o);
-      if (distance(o.position, avoid_start_) < p_->avoid_distance_m) {
+    case Mode::avoid_drive: {
+      const double inf = std::numeric_limits<double>::infinity();
+      if (obstacle_in_the_way(o, inf)) return start_avoiding(o);
+      const double a = p_->avoid_distance_m;
+      if (distance2(o.position, avoid_start_) < a * a) {
         return {p_->drive_speed_mps, p_->drive_speed_mps, LayPheromone::no, {}};
       }
       mode_ = Mode::go;
       [[fallthrough]];
+    }
     case Mode::go: {
-      if (distance(o.position, target_) <= p_->arrival_tolerance_m) {
+      const Vec2 d = target_ - o.position;
+      const double d2 = d.norm2();
+      const double tol = p_->arrival_tolerance_m;
+      if (d2 <= tol * tol) {
         mode_ = Mode::idle;
         return halt;
       }
-      if (obstacle_in_the_way(o, true)) return start_avoiding(o);
-      const double e = wrap_angle(bearing(o.position, target_) - o.heading_rad);
-      if (std::abs(e) > p_->heading_tolerance_rad) return turn_toward(e);
-      return {p_->drive_speed_mps, p_->drive_speed_mps, LayPheromone::no, {}};
+      // An obstacle beyond the target does not block the way to it.
+      if (obstacle_in_the_way(o, d2)) return start_avoiding(o);
+      return head_for_target(o, d);
     }
   }
   return halt;

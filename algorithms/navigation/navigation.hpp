@@ -5,6 +5,12 @@
 // tick: an obstacle seen within the avoidance angle of straight ahead, and nearer than the
 // target, interrupts the move: turn away from it, drive a short way, then head for the target
 // again. Walls beyond the target are not in the way, so targets near a wall stay reachable.
+//
+// Following a target costs no trigonometry: distances are compared squared, and the heading
+// test uses the heading's unit vector, recomputed only when the heading changed (driving
+// straight does not change it).
+#include <limits>
+
 #include "arena/config.hpp"
 #include "arena/geometry.hpp"
 #include "arena/observation.hpp"
@@ -13,12 +19,12 @@ namespace forage {
 
 struct NavigationParams {
   double drive_speed_mps = 0.16;
-  double turn_speed_mps = 0.08;      // each wheel, opposite signs
-  double heading_tolerance_rad = 0.1;
+  double turn_speed_mps = 0.08;        // each wheel, opposite signs
+  double heading_tolerance_rad = 0.1;  // below pi/2
   double arrival_tolerance_m = 0.05;
   double avoid_angle_rad = 37.5 * kPi / 180.0;
   double avoid_distance_m = 0.08;
-  double area_half_m = 4.915;        // targets outside the square are deflected (see below)
+  double area_half_m = 4.915;  // targets outside the square are deflected (see below)
 };
 
 // The defaults above, with speeds and the area taken from the world.
@@ -27,7 +33,7 @@ NavigationParams navigation_params_for(const WorldConfig& world);
 class Navigator {
  public:
   Navigator() = default;
-  explicit Navigator(const NavigationParams& params) : p_(&params) {}
+  explicit Navigator(const NavigationParams& params);
 
   // Heads for `target`. A target outside the foraging area is replaced by a point at the same
   // distance reached after turning 37.5 degrees to the right, repeated until it lies inside.
@@ -45,10 +51,17 @@ class Navigator {
  private:
   enum class Mode { idle, go, turn, avoid_turn, avoid_drive };
   RobotCommand turn_toward(double heading_error) const;
-  bool obstacle_in_the_way(const RobotObservation& o, bool toward_target) const;
+  // Drives toward target_ if the heading is within the tolerance of its bearing, else turns
+  // toward it (left if it lies to the left).
+  RobotCommand head_for_target(const RobotObservation& o, Vec2 to_target);
+  bool obstacle_in_the_way(const RobotObservation& o, double limit2) const;
   RobotCommand start_avoiding(const RobotObservation& o);
+  Vec2 heading_vector(double heading_rad);
 
   const NavigationParams* p_ = nullptr;
+  double tan_tolerance_ = 0.0;
+  double cached_heading_rad_ = std::numeric_limits<double>::quiet_NaN();
+  Vec2 cached_heading_vector_;
   Mode mode_ = Mode::idle;
   Vec2 target_;
   double heading_goal_ = 0.0;
