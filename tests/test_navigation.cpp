@@ -19,13 +19,14 @@ struct Bot {
   Navigator nav{params};
   RobotPose pose;
 
-  Bot(Vec2 p, double heading) : pose{p, heading} {}
+  Bot(Vec2 p, double heading) : pose(RobotPose::at(p, heading)) {}
   Bot(const Bot&) = delete;
 
   RobotObservation observe() const {
     RobotObservation o;
     o.position = pose.position;
     o.heading_rad = pose.heading_rad;
+    o.facing = pose.facing;
     return o;
   }
   RobotCommand tick(const RobotObservation& o) {
@@ -153,7 +154,7 @@ TEST(Navigation, AvoidsAnObstacleAheadThenCarriesOn) {
   b.nav.go_to({2, 0}, b.observe());
   RobotObservation o = b.observe();
   o.obstacle_gap_m = 0.05;
-  o.obstacle_bearing_rad = 0.2;  // ahead, a little to the left: turn right
+  o.obstacle_direction = unit(0.2);  // ahead, a little to the left: turn right
   RobotCommand c = b.tick(o);
   EXPECT_TRUE(b.nav.avoiding());
   EXPECT_TRUE(turning_right(c));
@@ -178,14 +179,14 @@ TEST(Navigation, IgnoresObstaclesBesideOrBeyondTheTarget) {
   b.nav.go_to({1, 0}, b.observe());
   RobotObservation o = b.observe();
   o.obstacle_gap_m = 0.02;
-  o.obstacle_bearing_rad = 1.0;  // beside, outside the 37.5 degree cone
+  o.obstacle_direction = unit(1.0);  // beside, outside the 37.5 degree cone
   EXPECT_TRUE(driving(b.nav.step(o)));
   EXPECT_FALSE(b.nav.avoiding());
   Bot near({0, 0}, 0.0);
   near.nav.go_to({0.06, 0}, near.observe());
   o = near.observe();
   o.obstacle_gap_m = 0.08;  // straight ahead, but beyond the target (a wall behind it)
-  o.obstacle_bearing_rad = 0.0;
+  o.obstacle_direction = {1.0, 0.0};
   EXPECT_TRUE(driving(near.nav.step(o)));
   EXPECT_FALSE(near.nav.avoiding());
 }

@@ -14,7 +14,9 @@ NavigationParams navigation_params_for(const WorldConfig& world) {
 }
 
 Navigator::Navigator(const NavigationParams& params)
-    : p_(&params), tan_tolerance_(std::tan(params.heading_tolerance_rad)) {}
+    : p_(&params),
+      tan_tolerance_(std::tan(params.heading_tolerance_rad)),
+      tan_avoid_(std::tan(params.avoid_angle_rad)) {}
 
 void Navigator::go_to(Vec2 target, const RobotObservation& o) {
   const double h = p_->area_half_m;
@@ -49,22 +51,16 @@ RobotCommand Navigator::turn_toward(double heading_error) const {
 // `limit2`: the squared distance within which an obstacle ahead is in the way.
 bool Navigator::obstacle_in_the_way(const RobotObservation& o, double limit2) const {
   if (!std::isfinite(o.obstacle_gap_m)) return false;
-  if (std::abs(o.obstacle_bearing_rad) >= p_->avoid_angle_rad) return false;
+  // Within the avoidance angle of straight ahead (the direction is in the robot's frame).
+  const Vec2 d = o.obstacle_direction;
+  if (!(d.x > 0 && std::abs(d.y) < tan_avoid_ * d.x)) return false;
   return o.obstacle_gap_m * o.obstacle_gap_m < limit2;
-}
-
-Vec2 Navigator::heading_vector(double heading_rad) {
-  if (heading_rad != cached_heading_rad_) {
-    cached_heading_rad_ = heading_rad;
-    cached_heading_vector_ = unit(heading_rad);
-  }
-  return cached_heading_vector_;
 }
 
 // With h the heading's unit vector and d the way to the target, the heading error e has
 // cos e ~ h.d and sin e ~ h x d; |e| <= tolerance < pi/2 is h.d > 0 and |h x d| <= tan(tol) h.d.
 RobotCommand Navigator::head_for_target(const RobotObservation& o, Vec2 d) {
-  const Vec2 h = heading_vector(o.heading_rad);
+  const Vec2 h = o.facing;
   const double along = h.dot(d);
   const double across = h.x * d.y - h.y * d.x;  // positive: the target lies to the left
   if (along > 0 && std::abs(across) <= tan_tolerance_ * along) {
@@ -76,7 +72,7 @@ RobotCommand Navigator::head_for_target(const RobotObservation& o, Vec2 d) {
 
 RobotCommand Navigator::start_avoiding(const RobotObservation& o) {
   // Turn away: 37.5 degrees plus the obstacle's bearing, to the side away from it.
-  const double b = o.obstacle_bearing_rad;
+  const double b = o.obstacle_bearing_rad();
   const double away = b >= 0 ? -(p_->avoid_angle_rad + b) : (p_->avoid_angle_rad - b);
   heading_goal_ = wrap_angle(o.heading_rad + away);
   mode_ = Mode::avoid_turn;

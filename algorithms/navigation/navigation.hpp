@@ -7,10 +7,8 @@
 // again. Walls beyond the target are not in the way, so targets near a wall stay reachable.
 //
 // Following a target costs no trigonometry: distances are compared squared, and the heading
-// test uses the heading's unit vector, recomputed only when the heading changed (driving
-// straight does not change it).
-#include <limits>
-
+// and obstacle tests use the unit vectors the observation carries (facing, obstacle
+// direction); only starting an avoidance takes an angle.
 #include "arena/config.hpp"
 #include "arena/geometry.hpp"
 #include "arena/observation.hpp"
@@ -56,12 +54,10 @@ class Navigator {
   RobotCommand head_for_target(const RobotObservation& o, Vec2 to_target);
   bool obstacle_in_the_way(const RobotObservation& o, double limit2) const;
   RobotCommand start_avoiding(const RobotObservation& o);
-  Vec2 heading_vector(double heading_rad);
 
   const NavigationParams* p_ = nullptr;
-  double tan_tolerance_ = 0.0;
-  double cached_heading_rad_ = std::numeric_limits<double>::quiet_NaN();
-  Vec2 cached_heading_vector_;
+  double tan_tolerance_ = 0.0;  // of the heading tolerance and the avoidance angle, once
+  double tan_avoid_ = 0.0;
   Mode mode_ = Mode::idle;
   Vec2 target_;
   double heading_goal_ = 0.0;
