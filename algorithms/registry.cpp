@@ -1,6 +1,7 @@
 #include "algorithms/registry.hpp"
 
 #include "algorithms/ddsa/ddsa.hpp"
+#include "algorithms/neatfa/neatfa.hpp"
 #include "algorithms/random/random_walk.hpp"
 #include "common/error.hpp"
 
@@ -13,6 +14,8 @@ const AlgorithmEntry kAlgorithms[] = {
      make_random_walk},
     {"ddsa", "deterministic interleaved square spirals around the nest (Fricke et al. 2016)",
      make_ddsa},
+    {"neatfa", "recurrent neural controller evolved by NEAT (--genome FILE)",
+     make_neatfa_from_settings},
 };
 }  // namespace
 

@@ -2,6 +2,7 @@ add_subdirectory(neat)
 add_library(forage_algo_neatfa
   neatfa.cpp
   neatfa_evolution.cpp
+  synthetic_genome.cpp
 )
 target_link_libraries(forage_algo_neatfa PUBLIC forage_arena forage_neat)
 # The default genome (the committed general controller) is found in the source tree.

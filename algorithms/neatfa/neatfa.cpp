@@ -5,6 +5,7 @@
 
 #include "algorithms/neatfa/neat/genome_io.hpp"
 #include "algorithms/neatfa/neat/network.hpp"
+#include "algorithms/neatfa/synthetic_genome.hpp"
 #include "common/error.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
@@ -124,14 +125,21 @@ std::string default_neatfa_genome_path() {
 }
 
 std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& s, const WorldConfig& world) {
+  NeatfaOptions options;
+  options.lay_pheromones = s.take_bool("lay_pheromones", true);
+  options.zeroed_inputs = parse_input_groups(s.take_string("zero_inputs", ""));
+  // For benchmarks: a random network of the given size instead of an evolved one.
+  const int nodes = s.take_int("synthetic_nodes", 0, 0, 100000);
+  if (nodes > 0) {
+    const int connections = s.take_int("synthetic_connections", 251, 0, 10000000);
+    return make_neatfa(synthetic_genome(kNeatInputCount, 3, nodes, connections, 1), options, world,
+                       "synthetic genome");
+  }
   auto file = s.take("genome");
   const std::string path = file ? *file : default_neatfa_genome_path();
   if (!file && !std::filesystem::exists(path)) {
     fail("neatfa needs a genome: --genome FILE (no committed general controller at {})", path);
   }
-  NeatfaOptions options;
-  options.lay_pheromones = s.take_bool("lay_pheromones", true);
-  options.zeroed_inputs = parse_input_groups(s.take_string("zero_inputs", ""));
   return make_neatfa(neat::load_genome(path), options, world, path);
 }
 

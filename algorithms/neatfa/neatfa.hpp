@@ -31,7 +31,8 @@ std::shared_ptr<const Algorithm> make_neatfa(const neat::Genome& genome, const N
                                              const std::string& where = "genome");
 
 // Registry entry. Settings: genome (a genome JSON file; default the committed general
-// controller, results/neatfa/general/champion.json), lay_pheromones, zero_inputs.
+// controller, results/neatfa/general/champion.json), lay_pheromones, zero_inputs, and for
+// benchmarks synthetic_nodes / synthetic_connections (a random network of that size).
 std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& settings, const WorldConfig& world);
 
 // The committed general controller's path (the default genome).

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <mutex>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -95,20 +96,35 @@ void write_outputs(const fs::path& out, const NeatfaEvolutionConfig& c, const ne
     timing += fmt::format("{},{:.3f}\n", g, r.wall_seconds[g]);
   }
   write_file_atomically(out / "timing.csv", timing);
-  json history = json::array(), wall = json::array();
+  json history = json::array();
   for (const auto& row : r.history) history.push_back(row_to_json(row));
-  for (double w : r.wall_seconds) wall.push_back(w);
   const json ck{{"format", "forage-neatfa-checkpoint"},
                 {"version", 1},
                 {"config_text", c.text},
                 {"neat", evo.checkpoint()},
                 {"history", history},
-                {"wall_seconds", wall},
                 {"champion", neat::genome_to_json(r.champion)},
                 {"champion_fitness", r.champion_fitness},
                 {"champion_generation", r.champion_generation}};
   // Last: a checkpoint never refers to outputs that were not written.
   write_file_atomically(out / "checkpoint.json", ck.dump());
+}
+
+// Wall-clock times are kept out of the checkpoint (which must be reproducible byte for byte);
+// a resumed run continues the times of timing.csv, or counts missing ones as 0.
+std::vector<double> read_timing(const fs::path& path, std::size_t generations) {
+  std::vector<double> wall(generations, 0.0);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return wall;
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::size_t g = 0;
+    double seconds = 0;
+    if (std::sscanf(line.c_str(), "%zu,%lf", &g, &seconds) == 2 && g < generations) wall[g] = seconds;
+  }
+  return wall;
 }
 
 std::pair<neat::Evolution, RunState> load_run(const fs::path& out, const NeatfaEvolutionConfig& c) {
@@ -128,18 +144,14 @@ std::pair<neat::Evolution, RunState> load_run(const fs::path& out, const NeatfaE
   for (std::size_t i = 0; i < history.size(); ++i) {
     r.history.push_back(row_from_json(history[i], fmt::format("{}: history[{}]", where, i)));
   }
-  for (const auto& w : neat::json_field::array(ck, "wall_seconds", where)) {
-    if (!w.is_number()) fail("{}: wall_seconds must hold numbers", where);
-    r.wall_seconds.push_back(w.get<double>());
-  }
   r.champion = neat::genome_from_json(neat::json_field::member(ck, "champion", where), where + ": champion");
   r.champion_fitness = neat::json_field::number(ck, "champion_fitness", where);
   r.champion_generation = static_cast<int>(neat::json_field::integer(ck, "champion_generation", where));
   neat::Evolution evo(neat::checkpoint_from_json(neat::json_field::member(ck, "neat", where), where + ": neat"));
-  if (static_cast<int>(r.history.size()) != evo.generation() + 1 ||
-      r.wall_seconds.size() != r.history.size()) {
+  if (static_cast<int>(r.history.size()) != evo.generation() + 1) {
     fail("{}: history does not match generation {}", where, evo.generation());
   }
+  r.wall_seconds = read_timing(out / "timing.csv", r.history.size());
   return {std::move(evo), std::move(r)};
 }
 

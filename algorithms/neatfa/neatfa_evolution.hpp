@@ -14,7 +14,8 @@
 //                       any number of threads or processes)
 //   timing.csv          wall-clock seconds per generation (the only non-reproducible output)
 //   champion.json/.dot  the best genome so far
-//   checkpoint.json     everything needed to resume exactly (written after each evaluation)
+//   checkpoint.json     everything needed to resume exactly (written after each evaluation,
+//                       last, so that it never refers to outputs that are not on disk)
 //   champion-eval.csv   the champion re-evaluated on fresh environments, once the run is done
 #include <cstdint>
 #include <filesystem>
