@@ -1,5 +1,6 @@
 #include "algorithms/registry.hpp"
 
+#include "algorithms/cpfa/cpfa.hpp"
 #include "algorithms/random/random_walk.hpp"
 #include "common/error.hpp"
 
@@ -10,6 +11,8 @@ namespace {
 const AlgorithmEntry kAlgorithms[] = {
     {"random", "correlated random walk that homes when holding a seed (the baseline)",
      make_random_walk},
+    {"cpfa", "Central Place Foraging Algorithm (Hecker & Moses 2015), 7 parameters (--params)",
+     make_cpfa},
 };
 }  // namespace
 

@@ -1,0 +1,11 @@
+# CPFA (SPEC 3): the controller, its parameter files, and the GA / NLopt tuners.
+file(GLOB cpfa_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(forage_algo_cpfa ${cpfa_sources})
+# The C++ header nlopt.hpp wraps the C library inline; the global algorithms used here (ESCH,
+# CRS2, ISRES) are in libnlopt itself.
+target_link_libraries(forage_algo_cpfa PUBLIC forage_arena forage_algo_navigation NLopt::nlopt
+  nlohmann_json::nlohmann_json)
+# The shipped parameter sets are read from the source tree: a build from a clean clone finds
+# them without an install step.
+target_compile_definitions(forage_algo_cpfa PRIVATE
+  FORAGE_CPFA_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets")

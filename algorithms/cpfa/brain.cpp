@@ -1,0 +1,203 @@
+#include "algorithms/cpfa/brain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "algorithms/cpfa/poisson.hpp"
+
+namespace forage {
+
+CpfaModel make_cpfa_model(const CpfaParams& params, const CpfaConstants& constants,
+                          const WorldConfig& world) {
+  CpfaModel m;
+  m.params = params;
+  m.constants = constants;
+  m.navigation = navigation_params_for(world);
+  m.decision_period_ticks = std::max(
+      1, static_cast<int>(std::lround(world.ticks_per_second / constants.decisions_per_second)));
+  m.nest_radius_m = world.nest_radius_m;
+  return m;
+}
+
+std::string_view cpfa_state_name(CpfaState state) {
+  switch (state) {
+    case CpfaState::departing_uninformed: return "departing";
+    case CpfaState::departing_to_site: return "departing to site";
+    case CpfaState::departing_to_pheromone: return "departing to pheromone";
+    case CpfaState::searching_uninformed: return "searching";
+    case CpfaState::searching_informed: return "searching informed";
+    case CpfaState::surveying: return "surveying";
+    case CpfaState::returning: return "returning";
+  }
+  return "";
+}
+
+double informed_turn_stddev_rad(double omega_rad, double lambda_id, int informed_steps) {
+  return omega_rad + (4 * kPi - omega_rad) * std::exp(-lambda_id * informed_steps);
+}
+
+CpfaBrain::CpfaBrain(const CpfaModel& model, const TrialContext& trial, int robot)
+    : m_(&model),
+      nav_(model.navigation),
+      rng_(derive_seed(trial.trial_seed, {kTagController, static_cast<uint64_t>(robot)})) {}
+
+RobotCommand CpfaBrain::step(const RobotObservation& o, const World& world) {
+  lay_this_tick_ = false;
+  if (!started_) {
+    started_ = true;
+    depart_uninformed(o);
+  }
+  // The arena picks up and delivers by itself; the brain reacts to what happened last tick.
+  if (o.picked_up) start_survey(o, world);
+  if (o.delivered) {
+    decide_in_nest(o, world);
+  } else {
+    advance(o, world);
+  }
+  RobotCommand c = nav_.step(o);
+  if (lay_this_tick_) {
+    c.lay = LayPheromone::at_point;
+    c.pheromone_point = site_;
+  }
+  return c;
+}
+
+void CpfaBrain::advance(const RobotObservation& o, const World& world) {
+  switch (state_) {
+    case CpfaState::departing_uninformed: {
+      const bool decision = world.tick() % m_->decision_period_ticks == 0;
+      if (decision && rng_.bernoulli(m_->params.p_s)) {
+        search_heading_rad_ = o.heading_rad;
+        start_search(CpfaState::searching_uninformed, o);
+      } else if (nav_.arrived()) {
+        nav_.go_to(random_edge_point(), o);
+      }
+      break;
+    }
+    case CpfaState::departing_to_site:
+    case CpfaState::departing_to_pheromone:
+      if (nav_.arrived()) {
+        search_heading_rad_ = o.heading_rad;
+        start_search(CpfaState::searching_informed, o);
+      }
+      break;
+    case CpfaState::searching_uninformed:
+    case CpfaState::searching_informed:
+      if (!nav_.arrived()) break;
+      if (rng_.bernoulli(m_->params.p_r)) {
+        has_site_ = false;  // giving up: nothing to lay a pheromone for or come back to
+        return_home(o);
+      } else {
+        take_search_step(o);
+      }
+      break;
+    case CpfaState::surveying:
+      if (!nav_.arrived()) break;
+      if (++survey_turns_ < 4) {
+        nav_.turn_to(wrap_angle(survey_turns_ * 0.5 * kPi));
+      } else {
+        return_home(o);
+      }
+      break;
+    case CpfaState::returning:
+      // A robot holding a seed decides when it delivers; one that gave up, on entering the nest.
+      if (!o.holding && o.position.norm() <= m_->nest_radius_m) decide_in_nest(o, world);
+      break;
+  }
+}
+
+void CpfaBrain::depart_uninformed(const RobotObservation& o) {
+  state_ = CpfaState::departing_uninformed;
+  nav_.go_to(random_edge_point(), o);
+}
+
+void CpfaBrain::depart_to(Vec2 point, CpfaState state, const RobotObservation& o) {
+  state_ = state;
+  nav_.go_to(point, o);
+}
+
+void CpfaBrain::start_search(CpfaState state, const RobotObservation& o) {
+  state_ = state;
+  informed_steps_ = 0;
+  take_search_step(o);
+}
+
+void CpfaBrain::take_search_step(const RobotObservation& o) {
+  const CpfaParams& p = m_->params;
+  const double sigma = state_ == CpfaState::searching_informed
+                           ? informed_turn_stddev_rad(p.omega_rad, p.lambda_id, informed_steps_++)
+                           : p.omega_rad;
+  const double heading = search_heading_rad_ + wrap_angle(rng_.normal(0.0, sigma));
+  // The waypoint lies the arrival tolerance beyond the step, so that the robot drives the whole
+  // step before the navigator counts it reached.
+  const double reach = m_->constants.search_step_m + m_->navigation.arrival_tolerance_m;
+  nav_.go_to(o.position + reach * unit(heading), o);
+  // The walk continues from the direction actually taken (go_to deflects steps off the area).
+  search_heading_rad_ = bearing(o.position, nav_.target());
+}
+
+void CpfaBrain::start_survey(const RobotObservation& o, const World& world) {
+  state_ = CpfaState::surveying;
+  has_site_ = true;
+  site_ = o.position;
+  site_count_ = 1 + world.count_seeds_on_ground_within(site_, m_->constants.site_radius_m);
+  survey_turns_ = 0;
+  nav_.turn_to(0.0);
+}
+
+void CpfaBrain::return_home(const RobotObservation& o) {
+  state_ = CpfaState::returning;
+  nav_.go_to({0.0, 0.0}, o);
+}
+
+void CpfaBrain::decide_in_nest(const RobotObservation& o, const World& world) {
+  const CpfaParams& p = m_->params;
+  if (has_site_) {
+    lay_this_tick_ = poisson_cdf(site_count_, p.lambda_lp) > rng_.uniform();
+    if (poisson_cdf(site_count_, p.lambda_sf) > rng_.uniform()) {
+      depart_to(site_, CpfaState::departing_to_site, o);
+      return;
+    }
+  }
+  Vec2 marker;
+  if (choose_pheromone(world, lay_this_tick_, marker)) {
+    depart_to(marker, CpfaState::departing_to_pheromone, o);
+  } else {
+    depart_uninformed(o);
+  }
+}
+
+bool CpfaBrain::choose_pheromone(const World& world, bool with_own_new_one, Vec2& chosen) {
+  // The marker laid this tick enters the field only when the world steps: count it here, at
+  // weight 1.
+  const PheromoneField& field = world.pheromones();
+  const int64_t tick = world.tick();
+  const double own_weight = with_own_new_one ? 1.0 : 0.0;
+  double total = own_weight;
+  for (std::size_t k = 0; k < field.size(); ++k) total += field.weight(k, tick);
+  if (!(total > 0.0)) return false;
+  double u = rng_.uniform() * total - own_weight;
+  if (u < 0.0) {
+    chosen = site_;
+    return true;
+  }
+  for (std::size_t k = 0; k < field.size(); ++k) {
+    chosen = field.position(k);
+    u -= field.weight(k, tick);
+    if (u < 0.0) break;
+  }
+  return true;
+}
+
+Vec2 CpfaBrain::random_edge_point() {
+  const double h = m_->navigation.area_half_m;
+  const double along = rng_.uniform(-h, h);
+  switch (rng_.below(4)) {
+    case 0: return {h, along};
+    case 1: return {-h, along};
+    case 2: return {along, h};
+    default: return {along, -h};
+  }
+}
+
+}  // namespace forage
