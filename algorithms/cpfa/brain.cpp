@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "algorithms/cpfa/pheromone_choice.hpp"
 #include "algorithms/cpfa/poisson.hpp"
 
 namespace forage {
@@ -159,34 +160,12 @@ void CpfaBrain::decide_in_nest(const RobotObservation& o, const World& world) {
       return;
     }
   }
-  Vec2 marker;
-  if (choose_pheromone(world, lay_this_tick_, marker)) {
-    depart_to(marker, CpfaState::departing_to_pheromone, o);
+  const std::optional<Vec2> own = lay_this_tick_ ? std::optional(site_) : std::nullopt;
+  if (const auto marker = choose_pheromone(world.pheromones(), world.tick(), own, rng_)) {
+    depart_to(*marker, CpfaState::departing_to_pheromone, o);
   } else {
     depart_uninformed(o);
   }
-}
-
-bool CpfaBrain::choose_pheromone(const World& world, bool with_own_new_one, Vec2& chosen) {
-  // The marker laid this tick enters the field only when the world steps: count it here, at
-  // weight 1.
-  const PheromoneField& field = world.pheromones();
-  const int64_t tick = world.tick();
-  const double own_weight = with_own_new_one ? 1.0 : 0.0;
-  double total = own_weight;
-  for (std::size_t k = 0; k < field.size(); ++k) total += field.weight(k, tick);
-  if (!(total > 0.0)) return false;
-  double u = rng_.uniform() * total - own_weight;
-  if (u < 0.0) {
-    chosen = site_;
-    return true;
-  }
-  for (std::size_t k = 0; k < field.size(); ++k) {
-    chosen = field.position(k);
-    u -= field.weight(k, tick);
-    if (u < 0.0) break;
-  }
-  return true;
 }
 
 Vec2 CpfaBrain::random_edge_point() {

@@ -70,7 +70,6 @@ class CpfaBrain {
   void start_survey(const RobotObservation& o, const World& world);
   void return_home(const RobotObservation& o);
   void decide_in_nest(const RobotObservation& o, const World& world);
-  bool choose_pheromone(const World& world, bool with_own_new_one, Vec2& chosen);
   Vec2 random_edge_point();
 
   const CpfaModel* m_;

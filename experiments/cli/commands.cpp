@@ -16,6 +16,7 @@ int run_command_line(int argc, char** argv) {
   add_bench_command(app);
   add_compare_command(app);
   add_neat_command(app);
+  add_evolve_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

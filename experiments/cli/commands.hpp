@@ -9,6 +9,9 @@ void add_run_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_neat_command(CLI::App& app);
+// `evolve` and its per-algorithm subcommands (cmd_evolve_<algorithm>.cpp).
+void add_evolve_command(CLI::App& app);
+void add_evolve_cpfa_command(CLI::App& evolve);
 
 // Parses and runs a command line; returns the process exit status (2 for bad input).
 int run_command_line(int argc, char** argv);
