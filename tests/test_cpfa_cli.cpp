@@ -1,0 +1,77 @@
+// The CPFA command lines: `run --algorithm cpfa` with a parameter file, and `evolve cpfa`
+// writing its folder.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "common/atomic_file.hpp"
+
+namespace forage {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status;
+  std::string output;  // stdout and stderr
+};
+
+Outcome forage(const std::string& args) {
+  const std::string cmd = std::string(FORAGE_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("forage_test_cpfa_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(CpfaCli, RunsWithThePublishedSetAndRejectsABadFile) {
+  const Outcome ok = forage("run --algorithm cpfa --duration 60 --trials 1");
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  const fs::path dir = fresh_dir("params");
+  std::ofstream(dir / "bad.toml") << "p_s = 0.5\np_r = 2\nomega_rad = 0.1\nlambda_id = 1\n"
+                                     "lambda_sf = 1\nlambda_lp = 1\nlambda_pd_per_s = 0.1\n";
+  const Outcome bad = forage("run --algorithm cpfa --params " + (dir / "bad.toml").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("bad.toml: p_r: must be in [0, 1], got 2"), std::string::npos)
+      << bad.output;
+}
+
+TEST(CpfaCli, EvolveWritesGenerationsAndALoadableBestSet) {
+  const fs::path dir = fresh_dir("evolve");
+  const std::string config =
+      std::string(FORAGE_SOURCE_DIR) + "/algorithms/cpfa/tuning/smoke-ga.toml";
+  const std::string args = "evolve cpfa --config " + config + " --out " + (dir / "out").string() +
+                           " --threads 2 --seed 5";
+  const Outcome run = forage(args);
+  ASSERT_EQ(run.status, 0) << run.output;
+  const std::string csv = read_file(dir / "out" / "generations.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "generation,best,mean,std,evaluations,wall_seconds");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3 generations
+  EXPECT_NE(run.output.find("eta"), std::string::npos);
+  const std::string best = read_file(dir / "out" / "best.toml");
+  EXPECT_NE(best.find("--seed 5"), std::string::npos);
+  const Outcome reuse =
+      forage("run --algorithm cpfa --duration 60 --params " + (dir / "out" / "best.toml").string());
+  EXPECT_EQ(reuse.status, 0) << reuse.output;
+  // A folder that holds a run is never overwritten.
+  const Outcome again = forage(args);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.output.find("already holds a tuning run"), std::string::npos) << again.output;
+}
+
+}  // namespace
+}  // namespace forage
