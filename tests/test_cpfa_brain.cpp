@@ -122,8 +122,12 @@ class ScriptedTrial {
 };
 
 // Dense single seeds: a searching robot picks one up within seconds.
-Distribution dense_seeds() { return {"dense", {{1, 1500}}}; }
-Distribution one_seed() { return {"one", {{1, 1}}}; }
+Distribution dense_seeds() {
+  return {"dense", {{1, 1500}}};
+}
+Distribution one_seed() {
+  return {"one", {{1, 1}}};
+}
 
 bool on_edge(Vec2 t) {
   const double h = 5.0 - 0.085;
@@ -188,7 +192,7 @@ TEST(CpfaStates, PickupStartsASurveyOfFourHeadingsThenReturns) {
     t.step();
   }
   EXPECT_EQ(reached, 4) << cpfa_state_name(t.brain().state()) << " at " << t.position().x << ", "
-                       << t.position().y;
+                        << t.position().y;
   EXPECT_LT(distance(t.position(), where), 1e-6);
   ASSERT_TRUE(t.run_until_state(CpfaState::returning, 16 * 10));
   EXPECT_EQ(t.brain().target(), (Vec2{0, 0}));

@@ -75,8 +75,7 @@ TEST(CpfaParams, OutOfBoundsNamesTheParameterAndFile) {
 TEST(CpfaParams, MissingUnknownAndMistypedKeysAreErrors) {
   EXPECT_NE(error_of(replace(kValid, "lambda_id = 1\n", "")).find("lambda_id: missing"),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kValid) + "omega_deg = 7\n").find("omega_deg"),
-            std::string::npos);
+  EXPECT_NE(error_of(std::string(kValid) + "omega_deg = 7\n").find("omega_deg"), std::string::npos);
   EXPECT_NE(error_of(replace(kValid, "p_s = 0.5", "p_s = \"half\"")).find("p_s"),
             std::string::npos);
 }

@@ -9,3 +9,7 @@ target_link_libraries(forage_algo_cpfa PUBLIC forage_arena forage_algo_navigatio
 # them without an install step.
 target_compile_definitions(forage_algo_cpfa PRIVATE
   FORAGE_CPFA_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets")
+
+# Counts pheromone and site-fidelity use per trial (results/cpfa/behaviour.md).
+add_executable(cpfa_usage tools/cpfa_usage.cpp)
+target_link_libraries(cpfa_usage PRIVATE forage_algo_cpfa CLI11::CLI11)

@@ -22,13 +22,20 @@ CpfaModel make_cpfa_model(const CpfaParams& params, const CpfaConstants& constan
 
 std::string_view cpfa_state_name(CpfaState state) {
   switch (state) {
-    case CpfaState::departing_uninformed: return "departing";
-    case CpfaState::departing_to_site: return "departing to site";
-    case CpfaState::departing_to_pheromone: return "departing to pheromone";
-    case CpfaState::searching_uninformed: return "searching";
-    case CpfaState::searching_informed: return "searching informed";
-    case CpfaState::surveying: return "surveying";
-    case CpfaState::returning: return "returning";
+    case CpfaState::departing_uninformed:
+      return "departing";
+    case CpfaState::departing_to_site:
+      return "departing to site";
+    case CpfaState::departing_to_pheromone:
+      return "departing to pheromone";
+    case CpfaState::searching_uninformed:
+      return "searching";
+    case CpfaState::searching_informed:
+      return "searching informed";
+    case CpfaState::surveying:
+      return "surveying";
+    case CpfaState::returning:
+      return "returning";
   }
   return "";
 }
@@ -172,10 +179,14 @@ Vec2 CpfaBrain::random_edge_point() {
   const double h = m_->navigation.area_half_m;
   const double along = rng_.uniform(-h, h);
   switch (rng_.below(4)) {
-    case 0: return {h, along};
-    case 1: return {-h, along};
-    case 2: return {along, h};
-    default: return {along, -h};
+    case 0:
+      return {h, along};
+    case 1:
+      return {-h, along};
+    case 2:
+      return {along, h};
+    default:
+      return {along, -h};
   }
 }
 

@@ -34,8 +34,8 @@ std::shared_ptr<const Algorithm> make_cpfa(Settings& s, const WorldConfig& world
   CpfaConstants c;
   c.search_step_m = s.take_number("search_step_m", c.search_step_m, 0.001, 10.0);
   c.site_radius_m = s.take_number("site_radius_m", c.site_radius_m, 0.0, 10.0);
-  c.decisions_per_second = s.take_number("decisions_per_second", c.decisions_per_second, 0.01,
-                                         world.ticks_per_second);
+  c.decisions_per_second =
+      s.take_number("decisions_per_second", c.decisions_per_second, 0.01, world.ticks_per_second);
   return make_cpfa_algorithm(params, world, c);
 }
 

@@ -19,7 +19,8 @@ std::string encode_cpfa_trial(const CpfaGenes& genes, uint64_t trial_seed) {
 CpfaTrial decode_cpfa_trial(std::string_view payload) {
   const auto j = nlohmann::json::parse(payload);
   CpfaTrial t{j.at("genes").get<CpfaGenes>(), j.at("seed").get<uint64_t>()};
-  if (clamp_to_bounds(t.genes) != t.genes) throw std::logic_error("cpfa-trial: genes out of bounds");
+  if (clamp_to_bounds(t.genes) != t.genes)
+    throw std::logic_error("cpfa-trial: genes out of bounds");
   return t;
 }
 
@@ -48,7 +49,8 @@ void register_cpfa_trial_job() {
   register_job_kind(kCpfaTrialJob, [](const std::string& context) -> JobRunner {
     auto runner = std::make_shared<TrialRunner>();
     runner->config = parse_tuning_config(context, "tuning context");
-    runner->distribution = &runner->config.world.distribution(runner->config.evaluation.distribution);
+    runner->distribution =
+        &runner->config.world.distribution(runner->config.evaluation.distribution);
     return [runner](std::string_view payload) { return (*runner)(payload); };
   });
 }

@@ -33,8 +33,8 @@ CpfaGenes mutate(CpfaGenes genes, double rate, double stddev, Rng& rng) {
 }  // namespace
 
 std::vector<CpfaGenes> breed_next_generation(std::span<const CpfaGenes> population,
-                                             std::span<const double> fitness,
-                                             const GaSettings& ga, Rng& rng) {
+                                             std::span<const double> fitness, const GaSettings& ga,
+                                             Rng& rng) {
   std::vector<std::size_t> order(population.size());
   std::iota(order.begin(), order.end(), 0);
   // Stable: among equals the lower index is the elite, whatever the sort implementation.

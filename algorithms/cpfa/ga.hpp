@@ -17,7 +17,7 @@ std::size_t tournament_winner(std::span<const double> fitness, int size, Rng& rn
 // The next population: the `elitism` best unchanged (best first), then children of two
 // tournament winners, crossed over and mutated.
 std::vector<CpfaGenes> breed_next_generation(std::span<const CpfaGenes> population,
-                                             std::span<const double> fitness,
-                                             const GaSettings& ga, Rng& rng);
+                                             std::span<const double> fitness, const GaSettings& ga,
+                                             Rng& rng);
 
 }  // namespace forage

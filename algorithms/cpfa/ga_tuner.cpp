@@ -1,7 +1,7 @@
 // The GA of SPEC 3 as a tuner: every individual of every generation, the elite included, is
 // evaluated on fresh environments of its own, so that no set survives on a lucky draw.
-#include <algorithm>
 #include <fmt/format.h>
+#include <algorithm>
 
 #include "algorithms/cpfa/fitness.hpp"
 #include "algorithms/cpfa/ga.hpp"
@@ -24,8 +24,8 @@ TuningResult run_cpfa_ga(const TuningConfig& config, EvaluationBackend& backend,
   for (int g = 0; g < ga.generations; ++g) {
     std::vector<Candidate> candidates;
     for (int i = 0; i < ga.population; ++i) {
-      const uint64_t env = derive_seed(config.seed, {kTagEnvironment, static_cast<uint64_t>(g),
-                                                     static_cast<uint64_t>(i)});
+      const uint64_t env = derive_seed(
+          config.seed, {kTagEnvironment, static_cast<uint64_t>(g), static_cast<uint64_t>(i)});
       candidates.push_back({population[i], environment_seeds(env, config.evaluation.trials)});
     }
     const std::vector<double> f = fitness.evaluate(candidates);

@@ -27,8 +27,8 @@ struct Objective {
 
   void flush_row() {
     if (block.empty()) return;
-    result.rows.push_back(summarize_row(static_cast<int>(result.rows.size()), block,
-                                        fitness.evaluations(), start));
+    result.rows.push_back(
+        summarize_row(static_cast<int>(result.rows.size()), block, fitness.evaluations(), start));
     block.clear();
     if (observer) observer->on_row(result.rows.back(), result.best);
   }
@@ -38,8 +38,8 @@ struct Objective {
     const double f = fitness.evaluate({&candidate, 1}).front();
     if (fitness.evaluations() == 1 || f > result.best.fitness) {
       result.best = {genes, f,
-                     fmt::format("best of {} so far, on the {} common trials", config->nlopt.algorithm,
-                                 environments.size())};
+                     fmt::format("best of {} so far, on the {} common trials",
+                                 config->nlopt.algorithm, environments.size())};
     }
     block.push_back(f);
     if (static_cast<int>(block.size()) == config->nlopt.evaluations_per_row) flush_row();
@@ -65,9 +65,15 @@ double objective(unsigned n, const double* x, double* /*gradient*/, void* data) 
 TuningResult run_cpfa_nlopt(const TuningConfig& config, EvaluationBackend& backend,
                             TuningObserver* observer) {
   const NloptSettings& s = config.nlopt;
-  Objective o{&config, CpfaFitness(backend, config),
-              environment_seeds(derive_seed(config.seed, {kTagEnvironment}), config.evaluation.trials),
-              observer, std::chrono::steady_clock::now(), {}, {}, nullptr};
+  Objective o{
+      &config,
+      CpfaFitness(backend, config),
+      environment_seeds(derive_seed(config.seed, {kTagEnvironment}), config.evaluation.trials),
+      observer,
+      std::chrono::steady_clock::now(),
+      {},
+      {},
+      nullptr};
 
   nlopt::opt opt(static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(s.algorithm.c_str())),
                  kCpfaParamCount);
@@ -90,7 +96,8 @@ TuningResult run_cpfa_nlopt(const TuningConfig& config, EvaluationBackend& backe
   double best = 0.0;
   try {
     opt.optimize(x, best);
-    o.result.stop_reason = nlopt_result_to_string(static_cast<nlopt_result>(opt.last_optimize_result()));
+    o.result.stop_reason =
+        nlopt_result_to_string(static_cast<nlopt_result>(opt.last_optimize_result()));
   } catch (const nlopt::forced_stop&) {
     if (o.error) std::rethrow_exception(o.error);
     throw;

@@ -26,13 +26,15 @@ constexpr CpfaParamInfo kTable[kCpfaParamCount] = {
      &CpfaParams::lambda_sf},
     {"lambda_lp", "rate of laying pheromone", 0.0, 20.0, InitialDraw::uniform, 0.0,
      &CpfaParams::lambda_lp},
-    {"lambda_pd_per_s", "rate of pheromone decay (per second)", 0.0, 20.0,
-     InitialDraw::exponential, 10.0, &CpfaParams::lambda_pd_per_s},
+    {"lambda_pd_per_s", "rate of pheromone decay (per second)", 0.0, 20.0, InitialDraw::exponential,
+     10.0, &CpfaParams::lambda_pd_per_s},
 };
 
 }  // namespace
 
-std::span<const CpfaParamInfo, kCpfaParamCount> cpfa_param_table() { return kTable; }
+std::span<const CpfaParamInfo, kCpfaParamCount> cpfa_param_table() {
+  return kTable;
+}
 
 CpfaGenes to_genes(const CpfaParams& params) {
   CpfaGenes g;
@@ -47,7 +49,8 @@ CpfaParams from_genes(const CpfaGenes& genes) {
 }
 
 CpfaGenes clamp_to_bounds(CpfaGenes genes) {
-  for (int i = 0; i < kCpfaParamCount; ++i) genes[i] = std::clamp(genes[i], kTable[i].lo, kTable[i].hi);
+  for (int i = 0; i < kCpfaParamCount; ++i)
+    genes[i] = std::clamp(genes[i], kTable[i].lo, kTable[i].hi);
   return genes;
 }
 
@@ -79,7 +82,8 @@ CpfaParams load_cpfa_params(const std::filesystem::path& path) {
 std::string format_cpfa_params(const CpfaParams& params, std::string_view comment) {
   std::string out;
   std::istringstream lines{std::string(comment)};
-  for (std::string line; std::getline(lines, line);) out += line.empty() ? "#\n" : "# " + line + "\n";
+  for (std::string line; std::getline(lines, line);)
+    out += line.empty() ? "#\n" : "# " + line + "\n";
   for (const CpfaParamInfo& p : kTable) {
     // {} is the shortest text that reads back as the same double.
     out += fmt::format("{} = {}  # {}\n", p.key, params.*p.field, p.description);
@@ -87,12 +91,14 @@ std::string format_cpfa_params(const CpfaParams& params, std::string_view commen
   return out;
 }
 
-std::filesystem::path cpfa_preset_dir() { return FORAGE_CPFA_PRESET_DIR; }
+std::filesystem::path cpfa_preset_dir() {
+  return FORAGE_CPFA_PRESET_DIR;
+}
 
 std::filesystem::path resolve_cpfa_params_file(const std::string& name_or_path) {
   // An existing file wins; otherwise a bare word names a preset.
-  const bool is_name = name_or_path.find('/') == std::string::npos &&
-                       name_or_path.find('.') == std::string::npos;
+  const bool is_name =
+      name_or_path.find('/') == std::string::npos && name_or_path.find('.') == std::string::npos;
   if (!is_name || std::filesystem::exists(name_or_path)) return name_or_path;
   const std::filesystem::path preset = cpfa_preset_dir() / (name_or_path + ".toml");
   if (!std::filesystem::exists(preset)) {

@@ -17,12 +17,12 @@ class Rng;
 class TomlReader;
 
 struct CpfaParams {
-  double p_s = 0.504;         // probability of switching from travelling to searching
-  double p_r = 0.001;         // probability of giving up the search, per step
-  double omega_rad = 0.1222;  // uninformed search variation (stddev of the turn per step)
-  double lambda_id = 0.28;    // rate of informed search decay, per informed step
-  double lambda_sf = 4.27;    // rate of site fidelity (Poisson mean)
-  double lambda_lp = 3.75;    // rate of laying pheromone (Poisson mean)
+  double p_s = 0.504;             // probability of switching from travelling to searching
+  double p_r = 0.001;             // probability of giving up the search, per step
+  double omega_rad = 0.1222;      // uninformed search variation (stddev of the turn per step)
+  double lambda_id = 0.28;        // rate of informed search decay, per informed step
+  double lambda_sf = 4.27;        // rate of site fidelity (Poisson mean)
+  double lambda_lp = 3.75;        // rate of laying pheromone (Poisson mean)
   double lambda_pd_per_s = 0.03;  // rate of pheromone decay
 };
 

@@ -24,16 +24,16 @@ struct GaSettings {
   int population = 100;
   int generations = 100;
   int tournament = 2;
-  double crossover_rate = 1.0;   // probability that a child mixes its parents (uniformly)
-  double mutation_rate = 0.1;    // probability that a gene is mutated
-  double mutation_stddev = 0.05; // absolute, in the gene's own units
-  int elitism = 1;               // the best individuals copied unchanged
+  double crossover_rate = 1.0;    // probability that a child mixes its parents (uniformly)
+  double mutation_rate = 0.1;     // probability that a gene is mutated
+  double mutation_stddev = 0.05;  // absolute, in the gene's own units
+  int elitism = 1;                // the best individuals copied unchanged
 };
 
 struct NloptSettings {
   std::string algorithm = "GN_ESCH";
-  int evaluations = 1000;  // the budget: NLopt's maxeval
-  int population = 0;      // 0: the algorithm's own default
+  int evaluations = 1000;        // the budget: NLopt's maxeval
+  int population = 0;            // 0: the algorithm's own default
   int evaluations_per_row = 50;  // one row of generations.csv per this many evaluations
 };
 

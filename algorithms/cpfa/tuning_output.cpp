@@ -47,8 +47,9 @@ TuningOutput::TuningOutput(std::filesystem::path dir, const TuningConfig& config
     : dir_(std::move(dir)),
       config_(&config),
       command_(std::move(command)),
-      progress_(fmt::format("evolve cpfa ({})", config.kind == "ga" ? "ga" : config.nlopt.algorithm),
-                config.evaluation_budget()) {
+      progress_(
+          fmt::format("evolve cpfa ({})", config.kind == "ga" ? "ga" : config.nlopt.algorithm),
+          config.evaluation_budget()) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) fail("--out {}: cannot create the folder: {}", dir_.string(), ec.message());
@@ -57,7 +58,8 @@ TuningOutput::TuningOutput(std::filesystem::path dir, const TuningConfig& config
          dir_.string());
   }
   write_file_atomically(dir_ / "config.toml", config.text);
-  append_line_durably(dir_ / "generations.csv", "generation,best,mean,std,evaluations,wall_seconds");
+  append_line_durably(dir_ / "generations.csv",
+                      "generation,best,mean,std,evaluations,wall_seconds");
 }
 
 void TuningOutput::on_row(const TuningRow& r, const TunedSet& best) {
@@ -66,8 +68,8 @@ void TuningOutput::on_row(const TuningRow& r, const TunedSet& best) {
                                   r.stddev, r.evaluations, r.wall_seconds));
   write_file_atomically(
       dir_ / "best.toml",
-      format_cpfa_params(from_genes(best.genes),
-                         describe_tuned_set(*config_, best, r.evaluations, r.wall_seconds, command_)));
+      format_cpfa_params(from_genes(best.genes), describe_tuned_set(*config_, best, r.evaluations,
+                                                                    r.wall_seconds, command_)));
   progress_.update(r.evaluations, fmt::format("generation {}  best {}  mean {:.1f}", r.generation,
                                               r.best, r.mean));
 }

@@ -27,7 +27,8 @@ std::string command_line(const EvolveCpfaOptions& o, uint64_t seed) {
 }
 
 void evolve_cpfa(const EvolveCpfaOptions& o) {
-  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
+  if (o.threads < 0 || o.threads > 1024)
+    fail("--threads: must be between 0 and 1024, got {}", o.threads);
   TuningConfig config = load_tuning_config(o.config_file);
   if (!o.seed.empty()) config.seed = parse_seed(o.seed, "--seed");
   auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
