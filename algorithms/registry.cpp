@@ -1,5 +1,6 @@
 #include "algorithms/registry.hpp"
 
+#include "algorithms/cpfa/cpfa.hpp"
 #include "algorithms/ddsa/ddsa.hpp"
 #include "algorithms/neatfa/neatfa.hpp"
 #include "algorithms/random/random_walk.hpp"
@@ -12,6 +13,8 @@ namespace {
 const AlgorithmEntry kAlgorithms[] = {
     {"random", "correlated random walk that homes when holding a seed (the baseline)",
      make_random_walk},
+    {"cpfa", "Central Place Foraging Algorithm (Hecker & Moses 2015), 7 parameters (--params)",
+     make_cpfa},
     {"ddsa", "deterministic interleaved square spirals around the nest (Fricke et al. 2016)",
      make_ddsa},
     {"neatfa", "recurrent neural controller evolved by NEAT (--genome FILE)",
