@@ -1,37 +1,76 @@
-// forage compare: the main job. Until the paper's comparison is assembled, one trial of every
-// registered algorithm on the same environment, as a table.
+// forage compare: the main job. CPFA, DDSA and the general NeatFA controller committed in
+// results/ evaluated in the same arena (experiments/compare.toml), the table printed, the CSVs
+// and the figure written.
 #include <cstdio>
+#include <filesystem>
+#include <sstream>
 
-#include "algorithms/registry.hpp"
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/interrupt.hpp"
 #include "common/parallel.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/scenario.hpp"
+#include "experiments/runner/experiment_runner.hpp"
+
+#ifndef FORAGE_SOURCE_DIR
+#define FORAGE_SOURCE_DIR "."
+#endif
 
 namespace forage::cli {
+
+void plot_results(const std::vector<std::string>& dirs, const std::string& out);
+
 namespace {
 
-void compare(const ScenarioOptions& base) {
-  std::printf("%-10s  %-15s  %6s  %10s  %8s\n", "algorithm", "distribution", "robots", "delivered",
-              "percent");
-  for (const std::string& name : algorithm_names()) {
-    ScenarioOptions o = base;
-    o.algorithm = name;
-    auto sc = resolve_scenario(o);
-    const TrialSpec spec{trial_seed(sc->seed, 0), sc->distribution};
-    const TrialResult r = run_batch(*sc->algorithm, sc->setup, std::span(&spec, 1))[0];
-    std::printf("%-10s  %-15s  %6d  %10d  %7.2f%%\n", name.c_str(), sc->distribution->name.c_str(),
-                r.robots, r.deliveries, r.percent_collected);
+struct CompareOptions {
+  std::string out = "out/compare";
+  int threads = 0;
+  bool no_plot = false;
+};
+
+void print_table(const std::filesystem::path& summary) {
+  std::istringstream in(read_file(summary));
+  std::string line;
+  std::getline(in, line);
+  std::printf("%-8s %-26s %-15s %6s %10s %8s\n", "label", "controller", "distribution", "robots",
+              "percent", "sd");
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (f.size() < 11) continue;
+    std::printf("%-8s %-26s %-15s %6s %9.2f%% %8.2f\n", f[1].c_str(), f[3].c_str(), f[6].c_str(),
+                f[7].c_str(), std::stod(f[9]), std::stod(f[10]));
+  }
+}
+
+void compare(const CompareOptions& o) {
+  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
+  const ExperimentSpec spec = load_experiment(std::string(FORAGE_SOURCE_DIR) + "/experiments/compare.toml");
+  ExperimentOptions options;
+  options.scale = "standard";
+  options.out = o.out;
+  options.force = true;  // a comparison is cheap to redo: always fresh
+  auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
+  install_stop_handlers();
+  if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
+  print_table(options.out / "summary.csv");
+  std::printf("trials: %s/trials.csv, summary: %s/summary.csv\n", o.out.c_str(), o.out.c_str());
+  if (!o.no_plot) {
+    plot_results({o.out}, "");
+    std::printf("figures: %s/figures/\n", o.out.c_str());
   }
 }
 
 }  // namespace
 
 void add_compare_command(CLI::App& app) {
-  auto opts = std::make_shared<ScenarioOptions>();
-  CLI::App* c = app.add_subcommand("compare", "Compare the algorithms in the same arena");
-  c->add_option("--distribution,-d", opts->distribution, "Seed distribution")->capture_default_str();
-  c->add_option("--robots,-n", opts->robots, "Swarm size")->capture_default_str();
-  c->add_option("--seed,-s", opts->seed, "Master seed")->capture_default_str();
+  auto opts = std::make_shared<CompareOptions>();
+  CLI::App* c = app.add_subcommand("compare", "Compare CPFA, DDSA and NeatFA in the same arena (the main job)");
+  c->add_option("--out", opts->out, "Output folder")->capture_default_str();
+  c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
+  c->add_flag("--no-plot", opts->no_plot, "Skip the figures");
   c->callback([opts] { compare(*opts); });
 }
 

@@ -22,6 +22,8 @@ int run_command_line(int argc, char** argv) {
   add_compare_command(app);
   add_neat_command(app);
   add_evolve_command(app);
+  add_experiment_command(app);
+  add_plot_command(app);
   // CLI11 would only say "a subcommand is required" for a mistyped one.
   std::vector<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());

@@ -11,6 +11,8 @@ void add_compare_command(CLI::App& app);
 void add_neat_command(CLI::App& app);
 // `evolve` and its per-algorithm subcommands (cmd_evolve_<algorithm>.cpp).
 void add_evolve_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
+void add_plot_command(CLI::App& app);
 void add_evolve_cpfa_command(CLI::App& evolve);
 void add_evolve_neatfa_command(CLI::App& evolve);
 

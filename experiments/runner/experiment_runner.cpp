@@ -1,0 +1,415 @@
+#include "experiments/runner/experiment_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "algorithms/cpfa/tuner.hpp"
+#include "algorithms/cpfa/tuning_output.hpp"
+#include "algorithms/neatfa/neatfa_evolution.hpp"
+#include "algorithms/registry.hpp"
+#include "arena/trial.hpp"
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/interrupt.hpp"
+#include "common/progress.hpp"
+#include "common/rng.hpp"
+#include "common/stats.hpp"
+
+#ifndef FORAGE_SOURCE_DIR
+#define FORAGE_SOURCE_DIR "."
+#endif
+
+namespace forage {
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+
+namespace {
+
+// A trained (or untrained) instance of a controller: what evaluations run.
+struct Variant {
+  std::string id;  // unique in the experiment: e.g. neatfa-semi-clustered-6
+  std::string controller;
+  std::string algorithm;
+  std::string trained_on = "-";  // distributions joined with '+', "-" if untrained
+  int trained_robots = 0;        // 0 if untrained
+  std::vector<std::string> train_distributions;
+  std::string train;        // evolve, none, file
+  std::string environments;
+  fs::path dir;             // evolved: the training folder
+  std::string file;         // train = file
+  std::map<std::string, std::string> settings;
+};
+
+uint64_t name_hash(const std::string& s) {
+  uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a: stable across machines and runs
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ULL;
+  return h;
+}
+
+std::string join(const std::vector<std::string>& v, const char* sep) { return fmt::format("{}", fmt::join(v, sep)); }
+
+std::vector<Variant> variants_of(const ControllerSpec& c, const fs::path& controllers_dir) {
+  std::vector<Variant> out;
+  Variant base;
+  base.controller = c.name;
+  base.algorithm = c.algorithm;
+  base.train = c.train;
+  base.environments = c.environments;
+  base.settings = c.settings;
+  if (c.train != "evolve") {
+    base.id = c.name;
+    base.file = c.file;
+    if (c.train == "file") base.trained_on = "committed";
+    out.push_back(base);
+    return out;
+  }
+  std::vector<std::vector<std::string>> sets;
+  if (c.per_distribution) {
+    for (const auto& d : c.distributions) sets.push_back({d});
+  } else {
+    sets.push_back(c.distributions);
+  }
+  for (const auto& set : sets) {
+    for (int n : c.robots) {
+      Variant v = base;
+      v.train_distributions = set;
+      v.trained_on = join(set, "+");
+      v.trained_robots = n;
+      v.id = fmt::format("{}-{}-{}", c.name, v.trained_on, n);
+      v.dir = controllers_dir / v.id;
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
+// The [world] table of the experiment with the scale's trial length: the training configs'.
+toml::table world_table(const ExperimentSpec& spec, const Budget& b) {
+  toml::table world;
+  const toml::table root = toml::parse(spec.text, spec.source);
+  if (const toml::table* w = root["world"].as_table()) world = *w;
+  world.insert_or_assign("duration_s", b.duration_s);
+  return world;
+}
+
+std::string to_text(const toml::table& t) {
+  std::ostringstream ss;
+  ss << toml::toml_formatter(t);
+  return ss.str() + "\n";
+}
+
+toml::array to_array(const std::vector<std::string>& v) {
+  toml::array a;
+  for (const auto& s : v) a.push_back(s);
+  return a;
+}
+
+uint64_t training_seed(const ExperimentSpec& spec, const Variant& v) {
+  return derive_seed(spec.seed, {kTagEvolution, name_hash(v.id)});
+}
+
+ExperimentOutcome train_neatfa(const ExperimentSpec& spec, const Budget& b, const Variant& v,
+                               EvaluationBackend& backend) {
+  toml::table evolution{{"seed", static_cast<int64_t>(training_seed(spec, v) >> 1)},
+                        {"generations", b.neatfa_generations},
+                        {"robots", v.trained_robots},
+                        {"distributions", to_array(v.train_distributions)},
+                        {"trials", b.neatfa_trials},
+                        {"environments", v.environments},
+                        {"final_trials", 0}};
+  const toml::table config{{"evolution", evolution},
+                           {"neat", toml::table{{"population_size", b.neatfa_population}}},
+                           {"world", world_table(spec, b)}};
+  const std::string text = to_text(config);
+  const auto c = read_neatfa_evolution_config(text, (v.dir / "config.toml").string());
+  const bool started = fs::exists(v.dir / "checkpoint.json");
+  return run_neatfa_evolution(c, v.dir, backend, started) == RunOutcome::finished
+             ? ExperimentOutcome::finished
+             : ExperimentOutcome::interrupted;
+}
+
+void train_cpfa(const ExperimentSpec& spec, const Budget& b, const Variant& v, EvaluationBackend& backend) {
+  if (fs::exists(v.dir / "done")) return;
+  fs::remove_all(v.dir);  // an interrupted GA restarts: it keeps no checkpoint
+  const toml::table config{
+      {"tuner", toml::table{{"kind", "ga"}, {"seed", static_cast<int64_t>(training_seed(spec, v) >> 1)}}},
+      {"evaluation", toml::table{{"robots", v.trained_robots},
+                                 {"distribution", v.train_distributions.at(0)},
+                                 {"trials", b.cpfa_trials}}},
+      {"ga", toml::table{{"population", b.cpfa_population}, {"generations", b.cpfa_generations}}},
+      {"world", world_table(spec, b)}};
+  const TuningConfig tuning = parse_tuning_config(to_text(config), (v.dir / "config.toml").string());
+  TuningOutput output(v.dir, tuning, fmt::format("forage experiment {} (variant {})", spec.source, v.id));
+  output.finish(run_cpfa_tuner(tuning, backend, &output));
+  write_file_atomically(v.dir / "done", "");
+}
+
+std::shared_ptr<const Algorithm> algorithm_of(const Variant& v, const EvaluationSpec& e,
+                                              const WorldConfig& world) {
+  Settings s;
+  for (const auto& [k, val] : v.settings) s.set(k, val);
+  for (const auto& [k, val] : e.settings) s.set(k, val);
+  if (v.train == "evolve") {
+    s.set(v.algorithm == "neatfa" ? "genome" : "params",
+          (v.dir / (v.algorithm == "neatfa" ? "champion.json" : "best.toml")).string());
+  } else if (v.train == "file") {
+    const fs::path file = fs::path(v.file).is_absolute() ? fs::path(v.file) : fs::path(FORAGE_SOURCE_DIR) / v.file;
+    s.set(v.algorithm == "neatfa" ? "genome" : "params", file.string());
+  }
+  return make_algorithm(v.algorithm, s, world);
+}
+
+ordered_json variant_json(const Variant& v, const fs::path& out) {
+  return {{"id", v.id},
+          {"controller", v.controller},
+          {"algorithm", v.algorithm},
+          {"trained_on", v.trained_on},
+          {"trained_robots", v.trained_robots},
+          {"train", v.train},
+          {"dir", v.dir.empty() ? "" : fs::relative(v.dir, out).string()},
+          {"file", v.file},
+          {"settings", v.settings}};
+}
+
+// Variants trained by another experiment, from its manifest.
+std::vector<Variant> variants_from(const fs::path& other_out) {
+  const fs::path manifest = other_out / "manifest.json";
+  if (!fs::exists(manifest)) {
+    fail("{}: not found: run that experiment first (into {})", manifest.string(), other_out.string());
+  }
+  const auto j = nlohmann::json::parse(read_file(manifest), nullptr, false);
+  if (j.is_discarded() || !j.contains("variants") || !j.value("finished", false)) {
+    fail("{}: not a finished experiment's manifest", manifest.string());
+  }
+  std::vector<Variant> out;
+  for (const auto& x : j["variants"]) {
+    Variant v;
+    v.id = x.at("id");
+    v.controller = x.at("controller");
+    v.algorithm = x.at("algorithm");
+    v.trained_on = x.at("trained_on");
+    v.trained_robots = x.at("trained_robots");
+    v.train = x.at("train");
+    v.file = x.at("file");
+    const std::string dir = x.at("dir");
+    if (!dir.empty()) v.dir = other_out / dir;
+    v.settings = x.at("settings").get<std::map<std::string, std::string>>();
+    out.push_back(v);
+  }
+  return out;
+}
+
+constexpr const char* kTrialHeader =
+    "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,trial,"
+    "trial_seed,seeds_collected,percent,fitness,fitness_percent\n";
+
+struct Group {
+  std::string label;
+  Variant variant;
+  const EvaluationSpec* evaluation;
+  std::string distribution;
+  int robots;
+  fs::path file;
+};
+
+std::string evaluate_group(const ExperimentSpec& spec, const Budget& b, const Group& g,
+                           const WorldConfig& world, int threads) {
+  auto algorithm = algorithm_of(g.variant, *g.evaluation, world);
+  std::vector<TrialSpec> trials;
+  const Distribution* d = &world.distribution(g.distribution);
+  for (int k = 0; k < b.eval_trials; ++k) {
+    // The same environments for every controller evaluated at this size and distribution.
+    trials.push_back({derive_seed(spec.seed, {kTagEnvironment, name_hash(g.distribution),
+                                              static_cast<uint64_t>(g.robots), static_cast<uint64_t>(k)}),
+                      d});
+  }
+  const auto results = run_trials(*algorithm, {&world, g.robots, PhysicsKind::kinematic, 0}, trials, threads);
+  std::string csv;
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    const auto& r = results[k];
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f}\n", spec.name, g.label,
+                       g.variant.algorithm, g.variant.id, g.variant.trained_on, g.variant.trained_robots,
+                       g.distribution, g.robots, k, r.seed, r.deliveries, r.percent_collected, r.fitness,
+                       r.fitness_percent);
+  }
+  return csv;
+}
+
+std::string summary_csv(const std::string& trials_csv) {
+  // Group key: label..robots (columns 1-7); values: percent (11), fitness (12), fitness% (13).
+  struct Acc { std::vector<double> percent, fitness, fpercent; };
+  std::vector<std::string> order;
+  std::map<std::string, Acc> groups;
+  std::istringstream in(trials_csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    if (f.size() != 14) continue;
+    const std::string key = join({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]}, ",");
+    if (!groups.contains(key)) order.push_back(key);
+    auto& a = groups[key];
+    a.percent.push_back(std::stod(f[11]));
+    a.fitness.push_back(std::stod(f[12]));
+    a.fpercent.push_back(std::stod(f[13]));
+  }
+  std::string out =
+      "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,n,"
+      "percent_mean,percent_std,fitness_mean,fitness_std,fitness_percent_mean,fitness_percent_std\n";
+  for (const auto& key : order) {
+    const auto& a = groups[key];
+    const Summary p = summarize(a.percent), f = summarize(a.fitness), q = summarize(a.fpercent);
+    out += fmt::format("{},{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{:.4f}\n", key, p.n, p.mean, p.stddev,
+                       f.mean, f.stddev, q.mean, q.stddev);
+  }
+  return out;
+}
+
+std::string git_commit() {
+  const std::string cmd = std::string("git -C '") + FORAGE_SOURCE_DIR + "' rev-parse HEAD 2>/dev/null";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return "unknown";
+  char buf[128] = {0};
+  std::string s = std::fgets(buf, sizeof buf, p) ? std::string(buf) : "unknown";
+  ::pclose(p);
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s.empty() ? "unknown" : s;
+}
+
+void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
+  const fs::path manifest = o.out / "manifest.json";
+  std::error_code ec;
+  const bool exists = fs::exists(o.out, ec) && !fs::is_empty(o.out, ec);
+  if (exists && fs::exists(manifest)) {
+    const auto j = nlohmann::json::parse(read_file(manifest), nullptr, false);
+    const bool finished = !j.is_discarded() && j.value("finished", false);
+    if (o.force) {
+      fs::remove_all(o.out);
+    } else if (finished) {
+      fail("{}: holds a finished experiment; pass --force to run it again", o.out.string());
+    } else if (!o.resume) {
+      fail("{}: holds an unfinished run; pass --resume to continue it (or --force to restart)", o.out.string());
+    } else if (j.is_discarded() || j.value("text", "") != spec.text || j.value("scale", "") != o.scale) {
+      fail("{}: the unfinished run used another experiment file or scale", o.out.string());
+    }
+  } else if (exists && !o.force) {
+    fail("{}: is not empty and holds no experiment; choose another --out", o.out.string());
+  } else if (exists) {
+    fs::remove_all(o.out);
+  }
+  fs::create_directories(o.out / "evaluations", ec);
+  if (ec) fail("{}: cannot create: {}", o.out.string(), ec.message());
+}
+
+}  // namespace
+
+ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOptions& o,
+                                 EvaluationBackend& backend) {
+  const Budget& b = budget_of(spec, o.scale);
+  prepare_folder(spec, o);
+  const auto start = std::chrono::steady_clock::now();
+  WorldConfig world = spec.world;
+  world.duration_s = b.duration_s;
+
+  std::vector<Variant> variants;
+  for (const auto& c : spec.controllers) {
+    for (auto& v : variants_of(c, o.out / "controllers")) variants.push_back(v);
+  }
+  ordered_json manifest{{"experiment", spec.name},
+                        {"description", spec.description},
+                        {"source", spec.source},
+                        {"scale", o.scale},
+                        {"seed", spec.seed},
+                        {"budget",
+                         {{"neatfa_population", b.neatfa_population},
+                          {"neatfa_generations", b.neatfa_generations},
+                          {"neatfa_trials", b.neatfa_trials},
+                          {"cpfa_population", b.cpfa_population},
+                          {"cpfa_generations", b.cpfa_generations},
+                          {"cpfa_trials", b.cpfa_trials},
+                          {"eval_trials", b.eval_trials},
+                          {"duration_s", b.duration_s}}},
+                        {"git_commit", git_commit()},
+                        {"backend", backend.describe()},
+                        {"finished", false},
+                        {"text", spec.text}};
+  ordered_json variants_json = ordered_json::array();
+  for (const auto& v : variants) variants_json.push_back(variant_json(v, o.out));
+  manifest["variants"] = variants_json;
+  write_file_atomically(o.out / "manifest.json", manifest.dump(2) + "\n");
+
+  auto interrupted = [&] {
+    std::fprintf(stderr, "\nforage: interrupted; finished stages are kept. Resume with:\n"
+                         "  forage experiment %s --scale %s --out %s --resume\n",
+                 spec.source.c_str(), o.scale.c_str(), o.out.string().c_str());
+    return ExperimentOutcome::interrupted;
+  };
+
+  // 1. Training.
+  for (const auto& v : variants) {
+    if (v.train != "evolve") continue;
+    std::fprintf(stderr, "forage: training %s\n", v.id.c_str());
+    if (v.algorithm == "neatfa") {
+      if (train_neatfa(spec, b, v, backend) == ExperimentOutcome::interrupted) return interrupted();
+    } else {
+      train_cpfa(spec, b, v, backend);
+    }
+    if (stop_requested()) return interrupted();
+  }
+
+  // 2. Evaluations, on environments shared by every controller.
+  std::vector<Group> groups;
+  for (const auto& e : spec.evaluations) {
+    const std::vector<Variant> pool =
+        e.from_experiment.empty() ? variants : variants_from(o.out.parent_path() / e.from_experiment);
+    for (const auto& name : e.controllers) {
+      bool found = false;
+      for (const auto& v : pool) {
+        if (v.controller != name) continue;
+        found = true;
+        const std::vector<int> sizes =
+            e.at_training_size && v.trained_robots > 0 ? std::vector<int>{v.trained_robots} : e.robots;
+        for (const auto& d : e.distributions) {
+          for (int n : sizes) {
+            groups.push_back({e.label, v, &e, d, n,
+                              o.out / "evaluations" / fmt::format("{}__{}__{}__{}.csv", e.label, v.id, d, n)});
+          }
+        }
+      }
+      if (!found) fail("{}: evaluation '{}': no controller '{}' in {}", spec.source, e.label, name,
+                       e.from_experiment.empty() ? spec.name : e.from_experiment);
+    }
+  }
+  Progress progress(fmt::format("{} evaluations", spec.name), static_cast<long>(groups.size()));
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const Group& g = groups[i];
+    if (!fs::exists(g.file)) {
+      write_file_atomically(g.file, evaluate_group(spec, b, g, world, backend.threads()));
+    }
+    progress.update(static_cast<long>(i + 1), g.variant.id);
+    if (stop_requested() && i + 1 < groups.size()) return interrupted();
+  }
+  progress.finish();
+
+  // 3. Tidy results.
+  std::string trials = kTrialHeader;
+  for (const Group& g : groups) trials += read_file(g.file);
+  write_file_atomically(o.out / "trials.csv", trials);
+  write_file_atomically(o.out / "summary.csv", summary_csv(trials));
+  manifest["finished"] = true;
+  manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_file_atomically(o.out / "manifest.json", manifest.dump(2) + "\n");
+  return ExperimentOutcome::finished;
+}
+
+}  // namespace forage

@@ -1,0 +1,33 @@
+#pragma once
+// Runs an experiment: trains every controller it defines (NeatFA evolutions, CPFA tuning), then
+// evaluates the controllers and the baselines on shared environments, and writes tidy results.
+//
+// Output folder:
+//   controllers/<variant>/   one trained controller each (an evolution's or tuner's folder)
+//   evaluations/*.csv        one file per (evaluation, variant, distribution, swarm size)
+//   trials.csv               every trial, one row each
+//   summary.csv              mean, standard deviation and count per group
+//   manifest.json            git commit, experiment file, scale, budget, seeds, wall time
+// Every stage that finished is skipped on --resume, so an interrupted run loses at most the
+// generation in progress; a finished folder is never overwritten without --force.
+#include <filesystem>
+#include <string>
+
+#include "common/evaluation.hpp"
+#include "experiments/runner/experiment_spec.hpp"
+
+namespace forage {
+
+struct ExperimentOptions {
+  std::string scale = "paper";
+  std::filesystem::path out;
+  bool resume = false;
+  bool force = false;
+};
+
+enum class ExperimentOutcome { finished, interrupted };
+
+ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOptions& options,
+                                 EvaluationBackend& backend);
+
+}  // namespace forage

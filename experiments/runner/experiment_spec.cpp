@@ -1,0 +1,150 @@
+#include "experiments/runner/experiment_spec.hpp"
+
+#include <fmt/format.h>
+
+#include "algorithms/registry.hpp"
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/toml_reader.hpp"
+
+namespace forage {
+namespace {
+
+// A [settings] table: any scalar values, handed to the algorithm as text (which validates them).
+std::map<std::string, std::string> read_settings(TomlReader& parent) {
+  std::map<std::string, std::string> out;
+  TomlReader t = parent.table("settings");
+  for (const auto& [key, node] : t.raw()) {
+    const std::string k(key.str());
+    if (auto s = node.value_exact<std::string>()) {
+      out[k] = *s;
+    } else if (auto i = node.value_exact<int64_t>()) {
+      out[k] = std::to_string(*i);
+    } else if (auto d = node.value_exact<double>()) {
+      out[k] = fmt::format("{}", *d);
+    } else if (auto b = node.value_exact<bool>()) {
+      out[k] = *b ? "true" : "false";
+    } else {
+      t.error(k, "a setting must be a string, number or boolean");
+    }
+  }
+  return out;
+}
+
+void check_distributions(TomlReader& t, const char* key, const std::vector<std::string>& names,
+                         const WorldConfig& world) {
+  for (const auto& n : names) {
+    try {
+      world.distribution(n);
+    } catch (const UserError& e) {
+      t.error(key, e.what());
+    }
+  }
+}
+
+Budget read_budget(TomlReader& t) {
+  Budget b;
+  t.get("neatfa_population", b.neatfa_population, 2, 100000);
+  t.get("neatfa_generations", b.neatfa_generations, 1, 100000);
+  t.get("neatfa_trials", b.neatfa_trials, 1, 10000);
+  t.get("cpfa_population", b.cpfa_population, 2, 100000);
+  t.get("cpfa_generations", b.cpfa_generations, 1, 100000);
+  t.get("cpfa_trials", b.cpfa_trials, 1, 10000);
+  t.get("eval_trials", b.eval_trials, 1, 100000);
+  t.get("duration_s", b.duration_s, 1.0, 7 * 86400.0);
+  t.finish();
+  return b;
+}
+
+}  // namespace
+
+ExperimentSpec parse_experiment(const std::string& text, const std::string& source) {
+  ExperimentSpec s;
+  s.text = text;
+  s.source = source;
+  TomlReader root = TomlReader::from_string(text, source);
+  TomlReader e = root.table("experiment");
+  if (!e.get("name", s.name) || s.name.empty()) e.error("name", "an experiment needs a name");
+  e.get("description", s.description);
+  e.get("seed", s.seed);
+  e.finish();
+  TomlReader world = root.table("world");
+  read_world_config(world, s.world);
+  TomlReader scales = root.table("scales");
+  for (const std::string& name : scales.keys()) {
+    TomlReader t = scales.table(name);
+    s.scales[name] = read_budget(t);
+  }
+  scales.finish();
+  if (s.scales.empty()) root.error("scales", "define at least one scale (e.g. [scales.paper])");
+  const auto algorithms = algorithm_names();
+  for (TomlReader& t : root.tables("controller")) {
+    ControllerSpec c;
+    if (!t.get("name", c.name) || c.name.empty()) t.error("name", "a controller needs a name");
+    if (!t.get_choice("algorithm", c.algorithm, algorithms)) t.error("algorithm", "missing");
+    t.get_choice("train", c.train, {"evolve", "none", "file"});
+    t.get("distributions", c.distributions);
+    check_distributions(t, "distributions", c.distributions, s.world);
+    t.get("per_distribution", c.per_distribution);
+    t.get("robots", c.robots, 1, 10000);
+    t.get_choice("environments", c.environments, {"fresh", "fixed"});
+    t.get("file", c.file);
+    c.settings = read_settings(t);
+    t.finish();
+    if (c.train == "evolve") {
+      if (c.algorithm != "neatfa" && c.algorithm != "cpfa") {
+        t.error("train", "only neatfa and cpfa controllers can be evolved");
+      }
+      if (c.distributions.empty()) t.error("distributions", "an evolved controller trains on at least one");
+      if (c.robots.empty()) t.error("robots", "an evolved controller trains at one swarm size at least");
+      if (c.algorithm == "cpfa" && !c.per_distribution) {
+        t.error("per_distribution", "the CPFA GA tunes on one distribution at a time");
+      }
+    }
+    if (c.train == "file" && c.file.empty()) t.error("file", "train = \"file\" needs a file");
+    for (const auto& other : s.controllers) {
+      if (other.name == c.name) t.error("name", fmt::format("controller '{}' is defined twice", c.name));
+    }
+    s.controllers.push_back(std::move(c));
+  }
+  for (TomlReader& t : root.tables("evaluation")) {
+    EvaluationSpec v;
+    t.get("label", v.label);
+    t.get("controllers", v.controllers);
+    t.get("distributions", v.distributions);
+    check_distributions(t, "distributions", v.distributions, s.world);
+    t.get("robots", v.robots, 1, 10000);
+    t.get("at_training_size", v.at_training_size);
+    t.get("from_experiment", v.from_experiment);
+    v.settings = read_settings(t);
+    t.finish();
+    if (v.controllers.empty() || v.distributions.empty()) {
+      t.error("controllers", "an evaluation names its controllers and distributions");
+    }
+    if (v.robots.empty() && !v.at_training_size) t.error("robots", "missing");
+    if (v.from_experiment.empty()) {
+      for (const auto& name : v.controllers) {
+        bool known = false;
+        for (const auto& c : s.controllers) known = known || c.name == name;
+        if (!known) t.error("controllers", fmt::format("no controller named '{}'", name));
+      }
+    }
+    s.evaluations.push_back(std::move(v));
+  }
+  root.finish();
+  return s;
+}
+
+ExperimentSpec load_experiment(const std::string& path) { return parse_experiment(read_file(path), path); }
+
+const Budget& budget_of(const ExperimentSpec& spec, const std::string& scale) {
+  auto it = spec.scales.find(scale);
+  if (it == spec.scales.end()) {
+    std::vector<std::string> names;
+    for (const auto& [n, b] : spec.scales) names.push_back(n);
+    fail("{}: no scale '{}' (expected one of: {})", spec.source, scale, fmt::join(names, ", "));
+  }
+  return it->second;
+}
+
+}  // namespace forage

@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""Draws the paper's figures from experiment results (the CSVs alone).
+
+    python3 results/plot.py DIR [DIR ...] [--out FOLDER]
+
+Each DIR is an output folder of `forage experiment` or `forage compare` (it holds
+summary.csv). Every figure that the given results allow is drawn, as PNG and SVG:
+  figure6   percent of seeds collected against swarm size, semi-clustered
+            (CPFA, DDSA, NeatFA evolved per size, the general NeatFA controller)
+  figure7   NeatFA controllers evaluated on each distribution at swarm size 6
+  figure8   the general NeatFA controller across swarm sizes, each distribution
+  ablation  NeatFA with and without pheromone laying
+Bars and points are means over trials; error bars one standard deviation. The measure is
+seeds delivered to the nest / 256 (not the paper's fitness percent, which counts a seed still
+carried at the end as a third).
+"""
+import argparse
+import csv
+import os
+import sys
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:  # pragma: no cover - bootstrap installs python3-matplotlib
+    sys.exit("plot.py: matplotlib is missing (scripts/bootstrap installs python3-matplotlib)")
+
+DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
+COLOURS = {"CPFA": "#7f7f7f", "DDSA": "#ff7f0e", "NeatFA": "#1f77b4",
+           "NeatFA (general)": "#2ca02c", "random": "#1f77b4",
+           "semi-clustered": "#ff7f0e", "clustered": "#7f7f7f"}
+
+
+def read_rows(dirs):
+    rows = []
+    for d in dirs:
+        with open(os.path.join(d, "summary.csv"), newline="") as f:
+            for r in csv.DictReader(f):
+                r["robots"] = int(r["robots"])
+                r["trained_robots"] = int(r["trained_robots"])
+                for k in ("percent_mean", "percent_std"):
+                    r[k] = float(r[k])
+                rows.append(r)
+    return rows
+
+
+def is_general(r):
+    return r["algorithm"] == "neatfa" and "+" in r["trained_on"] or r["controller"].startswith("neatfa-general")
+
+
+def series_of(r):
+    if r["algorithm"] == "neatfa":
+        return "NeatFA (general)" if is_general(r) else "NeatFA"
+    return r["algorithm"].upper()
+
+
+def save(fig, out, name):
+    os.makedirs(out, exist_ok=True)
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
+    plt.close(fig)
+    print(os.path.join(out, name + ".png"))
+
+
+def figure6(rows, out):
+    series = {}
+    for r in rows:
+        if r["evaluated_on"] != "semi-clustered" or r["label"] not in ("main", "sizes"):
+            continue
+        series.setdefault(series_of(r), {})[r["robots"]] = (r["percent_mean"], r["percent_std"])
+    series = {k: v for k, v in series.items() if len(v) >= 2}
+    if not series:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for name in ["CPFA", "DDSA", "NeatFA", "NeatFA (general)"] + sorted(series):
+        if name not in series:
+            continue
+        pts = sorted(series.pop(name).items())
+        ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts],
+                    marker="o", capsize=3, label=name, color=COLOURS.get(name))
+    ax.set_xlabel("swarm size (robots)")
+    ax.set_ylabel("seeds collected (%)")
+    ax.set_title("Semi-clustered distribution: performance against swarm size")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, out, "figure6")
+
+
+def figure7(rows, out):
+    bars = {}
+    for r in rows:
+        if r["algorithm"] != "neatfa" or r["robots"] != 6 or r["label"] not in ("main", "sizes", "distributions"):
+            continue
+        name = "general" if is_general(r) else r["trained_on"]
+        bars.setdefault(name, {})[r["evaluated_on"]] = (r["percent_mean"], r["percent_std"])
+    bars = {k: v for k, v in bars.items() if len(v) == 3}
+    if not bars:
+        return
+    order = [n for n in DISTRIBUTIONS + ["general"] if n in bars]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    width = 0.8 / len(order)
+    for i, name in enumerate(order):
+        xs = [j + (i - (len(order) - 1) / 2) * width for j in range(3)]
+        vals = [bars[name][d] for d in DISTRIBUTIONS]
+        colour = COLOURS["NeatFA (general)"] if name == "general" else COLOURS.get(name)
+        ax.bar(xs, [v[0] for v in vals], width, yerr=[v[1] for v in vals], capsize=3,
+               label=f"evolved on {name}" if name != "general" else "general NeatFA", color=colour)
+    ax.set_xticks(range(3), DISTRIBUTIONS)
+    ax.set_xlabel("evaluated on")
+    ax.set_ylabel("seeds collected (%)")
+    ax.set_title("NeatFA at swarm size 6 across distributions")
+    ax.legend()
+    ax.grid(axis="y", alpha=0.3)
+    save(fig, out, "figure7")
+
+
+def figure8(rows, out):
+    lines = {}
+    for r in rows:
+        if is_general(r) and r["label"] in ("main", "sizes", "distributions"):
+            lines.setdefault(r["evaluated_on"], {})[r["robots"]] = (r["percent_mean"], r["percent_std"])
+    lines = {k: v for k, v in lines.items() if len(v) >= 2}
+    if not lines:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for d in DISTRIBUTIONS:
+        if d in lines:
+            pts = sorted(lines[d].items())
+            ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts],
+                        marker="o", capsize=3, label=d, color=COLOURS[d])
+    ax.set_xlabel("swarm size (robots)")
+    ax.set_ylabel("seeds collected (%)")
+    ax.set_title("General NeatFA controller across swarm sizes")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    save(fig, out, "figure8")
+
+
+def ablation(rows, out):
+    pairs = {}
+    for r in rows:
+        if r["algorithm"] != "neatfa":
+            continue
+        kind = {"no-pheromones": "without", "with-pheromones": "with", "main": "with"}.get(r["label"])
+        if kind is None:
+            continue
+        key = f'{r["trained_on"]}, {r["trained_robots"]} robots\non {r["evaluated_on"]}, {r["robots"]}'
+        pairs.setdefault(key, {})[kind] = (r["percent_mean"], r["percent_std"])
+    pairs = {k: v for k, v in pairs.items() if "with" in v and "without" in v}
+    if not pairs:
+        return
+    keys = sorted(pairs)
+    fig, ax = plt.subplots(figsize=(max(6, 1.1 * len(keys)), 4.5))
+    for i, kind in enumerate(["with", "without"]):
+        xs = [j + (i - 0.5) * 0.4 for j in range(len(keys))]
+        ax.bar(xs, [pairs[k][kind][0] for k in keys], 0.4, yerr=[pairs[k][kind][1] for k in keys],
+               capsize=3, label=f"{kind} pheromone laying", color="#1f77b4" if kind == "with" else "#d62728")
+    ax.set_xticks(range(len(keys)), keys, fontsize=7, rotation=30, ha="right")
+    ax.set_ylabel("seeds collected (%)")
+    ax.set_title("Pheromone ablation: NeatFA controllers re-evaluated without laying")
+    ax.legend()
+    ax.grid(axis="y", alpha=0.3)
+    save(fig, out, "ablation")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("dirs", nargs="+")
+    p.add_argument("--out")
+    a = p.parse_args()
+    rows = read_rows(a.dirs)
+    out = a.out or os.path.join(a.dirs[0], "figures")
+    for fn in (figure6, figure7, figure8, ablation):
+        fn(rows, out)
+
+
+if __name__ == "__main__":
+    main()
