@@ -49,6 +49,8 @@ struct Objective {
 
 double objective(unsigned n, const double* x, double* /*gradient*/, void* data) {
   auto& o = *static_cast<Objective*>(data);
+  // Some algorithms (CRS2) finish a step past maxeval: the budget is a hard limit here.
+  if (o.fitness.evaluations() >= o.config->nlopt.evaluations) throw nlopt::forced_stop();
   CpfaGenes genes;
   std::copy(x, x + n, genes.begin());
   try {
@@ -100,7 +102,7 @@ TuningResult run_cpfa_nlopt(const TuningConfig& config, EvaluationBackend& backe
         nlopt_result_to_string(static_cast<nlopt_result>(opt.last_optimize_result()));
   } catch (const nlopt::forced_stop&) {
     if (o.error) std::rethrow_exception(o.error);
-    throw;
+    o.result.stop_reason = "MAXEVAL_REACHED (stopped at the budget)";
   } catch (const nlopt::roundoff_limited&) {
     o.result.stop_reason = "ROUNDOFF_LIMITED";
   }
