@@ -1,6 +1,8 @@
 #include "algorithms/registry.hpp"
 
 #include "algorithms/cpfa/cpfa.hpp"
+#include "algorithms/ddsa/ddsa.hpp"
+#include "algorithms/neatfa/neatfa.hpp"
 #include "algorithms/random/random_walk.hpp"
 #include "common/error.hpp"
 
@@ -13,10 +15,16 @@ const AlgorithmEntry kAlgorithms[] = {
      make_random_walk},
     {"cpfa", "Central Place Foraging Algorithm (Hecker & Moses 2015), 7 parameters (--params)",
      make_cpfa},
+    {"ddsa", "deterministic interleaved square spirals around the nest (Fricke et al. 2016)",
+     make_ddsa},
+    {"neatfa", "recurrent neural controller evolved by NEAT (--genome FILE)",
+     make_neatfa_from_settings},
 };
 }  // namespace
 
-std::span<const AlgorithmEntry> algorithm_entries() { return kAlgorithms; }
+std::span<const AlgorithmEntry> algorithm_entries() {
+  return kAlgorithms;
+}
 
 std::vector<std::string> algorithm_names() {
   std::vector<std::string> names;

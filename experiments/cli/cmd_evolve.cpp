@@ -8,6 +8,7 @@ void add_evolve_command(CLI::App& app) {
   CLI::App* evolve = app.add_subcommand("evolve", "Evolve or tune an algorithm's parameters");
   evolve->require_subcommand(1);
   add_evolve_cpfa_command(*evolve);
+  add_evolve_neatfa_command(*evolve);
 }
 
 }  // namespace forage::cli

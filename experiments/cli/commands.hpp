@@ -12,6 +12,7 @@ void add_neat_command(CLI::App& app);
 // `evolve` and its per-algorithm subcommands (cmd_evolve_<algorithm>.cpp).
 void add_evolve_command(CLI::App& app);
 void add_evolve_cpfa_command(CLI::App& evolve);
+void add_evolve_neatfa_command(CLI::App& evolve);
 
 // Parses and runs a command line; returns the process exit status (2 for bad input).
 int run_command_line(int argc, char** argv);

@@ -1,0 +1,48 @@
+// forage evolve neatfa: evolves a NeatFA network with NEAT (algorithms/neatfa/neatfa_evolution.hpp).
+#include <cstdio>
+#include <cstdlib>
+
+#include "algorithms/neatfa/neatfa_evolution.hpp"
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/interrupt.hpp"
+#include "common/parallel.hpp"
+#include "experiments/cli/commands.hpp"
+
+namespace forage::cli {
+namespace {
+
+struct EvolveNeatfaOptions {
+  std::string config;
+  std::string out;
+  int threads = 0;
+  bool resume = false;
+};
+
+void evolve_neatfa(const EvolveNeatfaOptions& o) {
+  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
+  const auto config = read_neatfa_evolution_config(read_file(o.config), o.config);
+  auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
+  install_stop_handlers();
+  if (run_neatfa_evolution(config, o.out, *backend, o.resume) == RunOutcome::interrupted) {
+    std::fprintf(stderr,
+                 "\nforage: interrupted; the last generation is checkpointed. Resume with:\n"
+                 "  forage evolve neatfa --config %s --out %s --resume\n",
+                 o.config.c_str(), o.out.c_str());
+    std::exit(130);
+  }
+}
+
+}  // namespace
+
+void add_evolve_neatfa_command(CLI::App& evolve) {
+  auto opts = std::make_shared<EvolveNeatfaOptions>();
+  CLI::App* c = evolve.add_subcommand("neatfa", "Evolve a NeatFA network with NEAT");
+  c->add_option("--config", opts->config, "Evolution configuration (TOML)")->required();
+  c->add_option("--out", opts->out, "Output folder")->required();
+  c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
+  c->add_flag("--resume", opts->resume, "Continue the run in --out from its checkpoint");
+  c->callback([opts] { evolve_neatfa(*opts); });
+}
+
+}  // namespace forage::cli
