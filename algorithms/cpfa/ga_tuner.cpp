@@ -1,7 +1,8 @@
 // The GA of SPEC 3 as a tuner: every individual of every generation, the elite included, is
 // evaluated on fresh environments of its own, so that no set survives on a lucky draw.
-#include <fmt/format.h>
 #include <algorithm>
+
+#include <fmt/format.h>
 
 #include "algorithms/cpfa/fitness.hpp"
 #include "algorithms/cpfa/ga.hpp"

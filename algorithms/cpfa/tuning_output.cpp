@@ -57,7 +57,9 @@ TuningOutput::TuningOutput(std::filesystem::path dir, const TuningConfig& config
     fail("--out {}: already holds a tuning run (generations.csv); choose another folder",
          dir_.string());
   }
-  write_file_atomically(dir_ / "config.toml", config.text);
+  // The text as given, headed by the command, whose --seed may override tuner.seed.
+  write_file_atomically(dir_ / "config.toml", fmt::format("# run as: {} (seed {})\n{}", command_,
+                                                          config.seed, config.text));
   append_line_durably(dir_ / "generations.csv",
                       "generation,best,mean,std,evaluations,wall_seconds");
 }
