@@ -1,10 +1,12 @@
 add_library(forage_common
   atomic_file.cpp
   evaluation.cpp
+  line_file.cpp
   parallel.cpp
   progress.cpp
   settings.cpp
   toml_reader.cpp
 )
 target_include_directories(forage_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forage_common PUBLIC fmt::fmt tomlplusplus::tomlplusplus Threads::Threads)
+target_link_libraries(forage_common PUBLIC fmt::fmt tomlplusplus::tomlplusplus Threads::Threads
+  ZLIB::ZLIB)

@@ -4,5 +4,7 @@ add_library(forage_cli_lib ${cli_sources})
 target_include_directories(forage_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forage_cli_lib PUBLIC forage_algorithms forage_common CLI11::CLI11
   nlohmann_json::nlohmann_json)
+# `forage view` serves the viewer from the source tree (--viewer-dir overrides it).
+target_compile_definitions(forage_cli_lib PRIVATE FORAGE_VIEWER_DIR="${PROJECT_SOURCE_DIR}/viewer")
 add_executable(forage main.cpp)
 target_link_libraries(forage PRIVATE forage_cli_lib)

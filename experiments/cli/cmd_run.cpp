@@ -1,10 +1,13 @@
 // forage run: K trials of one algorithm, a table or one JSON object.
 #include <chrono>
 #include <cstdio>
+#include <span>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "arena/trace.hpp"
 #include "common/error.hpp"
 #include "common/parallel.hpp"
 #include "common/stats.hpp"
@@ -19,17 +22,40 @@ struct RunOptions {
   int trials = 1;
   int threads = 0;
   bool json = false;
+  std::string trace_file;
+  int trace_every = 1;
 };
+
+// A traced run is one trial (the trace records a single world), run on this thread.
+std::vector<TrialResult> run_traced(const RunOptions& o, const Scenario& sc,
+                                    std::span<const TrialSpec> specs) {
+  TraceInfo info;
+  info.algorithm = sc.algorithm->name();
+  info.physics = sc.physics_name;
+  info.trial_seed = specs[0].seed;
+  info.pheromone_decay_per_s = sc.algorithm->pheromone_decay_per_s(sc.world);
+  info.sample_every = o.trace_every;
+  TraceWriter writer(o.trace_file, info);
+  return run_batch(*sc.algorithm, sc.setup, specs, &writer);
+}
 
 void run(const RunOptions& o) {
   if (o.trials < 1 || o.trials > 1'000'000) fail("--trials: must be between 1 and 1000000, got {}", o.trials);
   if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
+  if (o.trace_file.empty() && o.trace_every != 1) fail("--trace-every: needs --trace FILE");
+  if (!o.trace_file.empty() && o.trials != 1) {
+    fail("--trace: records one trial; use --trials 1 (got {})", o.trials);
+  }
+  if (o.trace_every < 1 || o.trace_every > 1'000'000) {
+    fail("--trace-every: must be between 1 and 1000000 ticks, got {}", o.trace_every);
+  }
   auto sc = resolve_scenario(o.scenario);
   std::vector<TrialSpec> specs;
   for (int k = 0; k < o.trials; ++k) specs.push_back({trial_seed(sc->seed, k), sc->distribution});
   const auto start = std::chrono::steady_clock::now();
   const int threads = o.threads > 0 ? o.threads : default_thread_count();
-  const auto results = run_trials(*sc->algorithm, sc->setup, specs, threads);
+  const auto results = o.trace_file.empty() ? run_trials(*sc->algorithm, sc->setup, specs, threads)
+                                            : run_traced(o, *sc, specs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<double> collected, percent, fitness, fitness_percent;
@@ -98,6 +124,10 @@ void add_run_command(CLI::App& app) {
   c->add_option("--trials,-k", opts->trials, "Number of trials")->capture_default_str();
   c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
   c->add_flag("--json", opts->json, "Print one JSON object instead of a table");
+  c->add_option("--trace", opts->trace_file,
+                "Record the trial to FILE (JSON lines, gzip if it ends in .gz; needs --trials 1)");
+  c->add_option("--trace-every", opts->trace_every, "Trace: robot poses every K ticks")
+      ->capture_default_str();
   c->callback([opts] { run(*opts); });
 }
 

@@ -9,6 +9,7 @@ void add_run_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_neat_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 // Parses and runs a command line; returns the process exit status (2 for bad input).
 int run_command_line(int argc, char** argv);
