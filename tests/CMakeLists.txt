@@ -16,3 +16,10 @@ foreach(src ${test_sources})
     FORAGE_BINARY="$<TARGET_FILE:forage>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
+
+# The replay viewer in a real browser (tests/browser/run.sh): Debian's chromium driven by
+# playwright-core. Skipped (exit 77) only where chromium cannot be installed.
+add_test(NAME viewer_browser
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh $<TARGET_FILE:forage>
+          ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
