@@ -1,0 +1,37 @@
+"""What the scripts in results/ share: errors in the project's format and atomic output."""
+import os
+import sys
+import tempfile
+
+
+class UserError(Exception):
+    """Bad input (a file, a flag): printed as one 'error:' line, exit status 2."""
+
+
+def run_main(main):
+    """Calls main(); a UserError becomes `NAME: error: ...` on stderr and exit status 2."""
+    name = os.path.basename(sys.argv[0])
+    try:
+        main()
+    except UserError as e:
+        print(f"{name}: error: {e}", file=sys.stderr)
+        sys.exit(2)
+
+
+def write_atomically(path, write):
+    """Calls write(temp_path) on a temporary file beside `path`, then renames it over `path`:
+    a picture under the real name is always complete."""
+    directory = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(directory):
+        raise UserError(f"{path}: no such directory: {directory}")
+    suffix = os.path.splitext(path)[1]
+    fd, temp = tempfile.mkstemp(dir=directory, prefix=f".{os.path.basename(path)}.", suffix=suffix)
+    os.close(fd)
+    try:
+        write(temp)
+        os.chmod(temp, 0o644)
+        os.replace(temp, path)
+    except BaseException:
+        if os.path.exists(temp):
+            os.unlink(temp)
+        raise
