@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <string_view>
+#include <thread>
 
 #include "common/error.hpp"
 
@@ -143,18 +144,30 @@ HttpListener::~HttpListener() {
 
 void serve_files(const HttpListener& listener, const FileResolver& resolve,
                  const volatile std::sig_atomic_t& stop) {
+  // Connection threads block the stop signals, so that they interrupt this thread's accept().
+  sigset_t stop_signals, own_mask;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
   while (!stop) {
     const int client = ::accept4(listener.fd(), nullptr, nullptr, SOCK_CLOEXEC);
     if (client < 0) {
       if (errno == EINTR || errno == ECONNABORTED) continue;
       fail("cannot accept a connection: {}", std::strerror(errno));
     }
-    // A client that connects and sends nothing must not hold the server for long.
+    // A client that connects and sends nothing must not hold its thread for long.
     const timeval timeout{5, 0};
     ::setsockopt(client, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
     ::setsockopt(client, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
-    answer(client, resolve);
-    ::close(client);
+    // Browsers open idle connections ahead of need: one thread per connection, so that such a
+    // connection does not hold up the request behind it. Each thread owns a copy of the
+    // resolver (it may outlive this function when the server stops).
+    pthread_sigmask(SIG_BLOCK, &stop_signals, &own_mask);
+    std::thread([client, resolve] {
+      answer(client, resolve);
+      ::close(client);
+    }).detach();
+    pthread_sigmask(SIG_SETMASK, &own_mask, nullptr);
   }
 }
 

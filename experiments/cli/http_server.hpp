@@ -1,7 +1,7 @@
 #pragma once
 // A tiny blocking HTTP/1.1 file server for `forage view`: it listens on 127.0.0.1 only,
-// answers GET and HEAD, one request per connection, and serves only the files a resolver
-// names. Enough for one person's browser on the same machine, nothing more.
+// answers GET and HEAD, one request per connection (a thread each), and serves only the files
+// a resolver names. Enough for one person's browser on the same machine, nothing more.
 #include <csignal>
 #include <filesystem>
 #include <functional>
