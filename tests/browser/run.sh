@@ -4,8 +4,8 @@
 # Exits 77, which CTest reports as skipped, only when chromium cannot be installed.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-forage=$1
-out=$2
+forage=$(realpath "$1")  # absolute: the script changes directory
+out=$(realpath -m "$2")
 chromium=${FORAGE_CHROMIUM:-/usr/bin/chromium}  # Debian's; the variable is for testing this script
 
 skip() {
