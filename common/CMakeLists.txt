@@ -1,6 +1,7 @@
 add_library(forage_common
   atomic_file.cpp
   evaluation.cpp
+  interrupt.cpp
   line_file.cpp
   parallel.cpp
   progress.cpp

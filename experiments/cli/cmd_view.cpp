@@ -2,7 +2,6 @@
 // URL to open. The trace is validated first, so that a broken file is an error here rather
 // than a blank page.
 #include <cctype>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -11,6 +10,7 @@
 
 #include "arena/trace.hpp"
 #include "common/error.hpp"
+#include "common/interrupt.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/http_server.hpp"
 
@@ -24,11 +24,6 @@ struct ViewOptions {
   int port = 8765;
   std::string viewer_dir = FORAGE_VIEWER_DIR;
 };
-
-volatile std::sig_atomic_t stop_requested = 0;
-void request_stop(int) {
-  stop_requested = 1;
-}
 
 // Characters a URL path segment may hold as they are; the rest is percent-encoded.
 std::string url_encode(const std::string& text) {
@@ -76,11 +71,7 @@ void view(const ViewOptions& o) {
   const std::string trace_url = "/trace/" + url_encode(trace_path.filename().string());
 
   HttpListener listener(o.port);
-  struct sigaction action {};
-  action.sa_handler = request_stop;  // no SA_RESTART: accept() returns EINTR
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  install_stop_handlers();  // Ctrl-C ends the loop below (a second one exits at once)
 
   const TraceHeader& h = trace.header;
   std::printf("forage view: %s (%s, %s, %d robots, %lld ticks, %d of %d seeds collected)\n",

@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <sys/time.h>
 #include <unistd.h>
@@ -143,13 +144,17 @@ HttpListener::~HttpListener() {
 }
 
 void serve_files(const HttpListener& listener, const FileResolver& resolve,
-                 const volatile std::sig_atomic_t& stop) {
-  // Connection threads block the stop signals, so that they interrupt this thread's accept().
-  sigset_t stop_signals, own_mask;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  while (!stop) {
+                 const std::function<bool()>& stop) {
+  // Polls rather than blocks in accept(), so that `stop` is checked even though signal
+  // handlers restart interrupted calls.
+  pollfd waiting{listener.fd(), POLLIN, 0};
+  while (!stop()) {
+    const int ready = ::poll(&waiting, 1, 200);
+    if (ready <= 0) {
+      if (ready < 0 && errno != EINTR)
+        fail("cannot wait for connections: {}", std::strerror(errno));
+      continue;
+    }
     const int client = ::accept4(listener.fd(), nullptr, nullptr, SOCK_CLOEXEC);
     if (client < 0) {
       if (errno == EINTR || errno == ECONNABORTED) continue;
@@ -162,12 +167,10 @@ void serve_files(const HttpListener& listener, const FileResolver& resolve,
     // Browsers open idle connections ahead of need: one thread per connection, so that such a
     // connection does not hold up the request behind it. Each thread owns a copy of the
     // resolver (it may outlive this function when the server stops).
-    pthread_sigmask(SIG_BLOCK, &stop_signals, &own_mask);
     std::thread([client, resolve] {
       answer(client, resolve);
       ::close(client);
     }).detach();
-    pthread_sigmask(SIG_SETMASK, &own_mask, nullptr);
   }
 }
 

@@ -2,7 +2,6 @@
 // A tiny blocking HTTP/1.1 file server for `forage view`: it listens on 127.0.0.1 only,
 // answers GET and HEAD, one request per connection (a thread each), and serves only the files
 // a resolver names. Enough for one person's browser on the same machine, nothing more.
-#include <csignal>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -29,9 +28,9 @@ class HttpListener {
 // Maps a decoded request path ("/", "/viewer.js") to the file to send, or nothing (404).
 using FileResolver = std::function<std::optional<std::filesystem::path>(const std::string&)>;
 
-// Answers requests until `stop` is set (by a signal handler: accept() is interrupted).
+// Answers requests until `stop()` returns true (it is checked a few times a second).
 void serve_files(const HttpListener& listener, const FileResolver& resolve,
-                 const volatile std::sig_atomic_t& stop);
+                 const std::function<bool()>& stop);
 
 // "text/html; charset=utf-8" for .html, and so on; application/octet-stream if unknown.
 std::string content_type_of(const std::filesystem::path& file);
