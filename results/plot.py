@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Draws the paper's figures from experiment results (the CSVs alone).
 
     python3 results/plot.py DIR [DIR ...] [--out FOLDER]

@@ -24,7 +24,10 @@ void plot_results(const std::vector<std::string>& dirs, const std::string& out) 
       fail("{}: no summary.csv (run `forage experiment` into it first)", d);
     }
   }
-  std::string cmd = "python3 " + quoted(std::string(FORAGE_SOURCE_DIR) + "/results/plot.py");
+  // Debian's python3 has matplotlib (scripts/bootstrap installs it); a python3 earlier on
+  // PATH (pyenv, a virtualenv) may not.
+  const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  std::string cmd = std::string(python) + " " + quoted(std::string(FORAGE_SOURCE_DIR) + "/results/plot.py");
   for (const auto& d : dirs) cmd += " " + quoted(d);
   if (!out.empty()) cmd += " --out " + quoted(out);
   const int status = std::system(cmd.c_str());

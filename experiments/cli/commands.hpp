@@ -15,6 +15,7 @@ void add_experiment_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_evolve_cpfa_command(CLI::App& evolve);
 void add_evolve_neatfa_command(CLI::App& evolve);
+void add_view_command(CLI::App& app);
 
 // Parses and runs a command line; returns the process exit status (2 for bad input).
 int run_command_line(int argc, char** argv);
