@@ -9,31 +9,22 @@
 #include "algorithms/neatfa/neat/tasks/xor.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
+#include "tests/neat_test_util.hpp"
 
 namespace forage::neat {
 namespace {
 
-// Node ids: inputs 0..inputs-1, optional bias, outputs, then hidden ids as given.
-Genome make_genome(int inputs, bool bias, int outputs, std::vector<int> hidden,
-                   std::vector<std::tuple<int, int, double>> links) {
-  Genome g;
-  int id = 0;
-  for (int i = 0; i < inputs; ++i) g.nodes.push_back({id++, NodeType::kInput});
-  if (bias) g.nodes.push_back({id++, NodeType::kBias});
-  for (int i = 0; i < outputs; ++i) g.nodes.push_back({id++, NodeType::kOutput});
-  for (int h : hidden) g.nodes.push_back({h, NodeType::kHidden});
-  int64_t innovation = 0;
-  for (auto [from, to, w] : links) g.connections.push_back({innovation++, from, to, w, true});
-  g.validate("test genome");
-  return g;
-}
+using testing::make_genome;
 
-double sig(double x) { return activate_scalar(Activation::kSteepenedSigmoid, x); }
+double sig(double x) {
+  return activate_scalar(Activation::kSteepenedSigmoid, x);
+}
 
 TEST(NeatNetwork, FeedForwardMatchesHandComputation) {
   // in0, in1, bias(2), out(3), hidden 4: h = s(0.5 in0 - in1 + 0.25), out = s(2 h - 0.5 in0)
-  const Genome g = make_genome(2, true, 1, {4}, {{0, 4, 0.5}, {1, 4, -1.0}, {2, 4, 0.25},
-                                                 {4, 3, 2.0}, {0, 3, -0.5}});
+  const Genome g = make_genome(
+      2, true, 1, {4},
+      {{0, 0, 4, 0.5}, {1, 1, 4, -1.0}, {2, 2, 4, 0.25}, {3, 4, 3, 2.0}, {4, 0, 3, -0.5}});
   const Network net(g, Activation::kSteepenedSigmoid, NetworkMode::kFeedForward);
   NetworkState state(net, 1);
   double out = 0;
@@ -45,7 +36,7 @@ TEST(NeatNetwork, FeedForwardMatchesHandComputation) {
 
 TEST(NeatNetwork, RecurrentDelayIsOneStepPerHop) {
   // in0 -> hidden 2 -> out 1: the output sees an input one step after the hidden node does.
-  const Genome g = make_genome(1, false, 1, {2}, {{0, 2, 1.0}, {2, 1, 1.0}});
+  const Genome g = make_genome(1, false, 1, {2}, {{0, 0, 2, 1.0}, {1, 2, 1, 1.0}});
   const Network net(g, Activation::kTanh, NetworkMode::kRecurrent);
   NetworkState state(net, 1);
   double out = 0;
@@ -61,8 +52,8 @@ TEST(NeatNetwork, RecurrentDelayIsOneStepPerHop) {
 TEST(NeatNetwork, TwoStepLoopAndSelfLoop) {
   // Loop: out 1 <-> hidden 2 (weights 1.5 and -0.7), input into the output; and a self-loop
   // on the output (0.4). Computed by hand step by step.
-  const Genome g = make_genome(1, false, 1, {2}, {{0, 1, 1.0}, {1, 2, 1.5}, {2, 1, -0.7},
-                                                 {1, 1, 0.4}});
+  const Genome g = make_genome(1, false, 1, {2},
+                               {{0, 0, 1, 1.0}, {1, 1, 2, 1.5}, {2, 2, 1, -0.7}, {3, 1, 1, 0.4}});
   const Network net(g, Activation::kBipolarSigmoid, NetworkMode::kRecurrent);
   NetworkState state(net, 1);
   auto f = [](double x) { return activate_scalar(Activation::kBipolarSigmoid, x); };
@@ -80,15 +71,16 @@ TEST(NeatNetwork, TwoStepLoopAndSelfLoop) {
 }
 
 TEST(NeatNetwork, FeedForwardRejectsCycles) {
-  const Genome g = make_genome(1, false, 1, {2}, {{0, 2, 1.0}, {2, 1, 1.0}, {1, 2, 1.0}});
+  const Genome g = make_genome(1, false, 1, {2}, {{0, 0, 2, 1.0}, {1, 2, 1, 1.0}, {2, 1, 2, 1.0}});
   EXPECT_THROW(Network(g, Activation::kTanh, NetworkMode::kFeedForward), UserError);
-  const Genome self = make_genome(1, false, 1, {}, {{0, 1, 1.0}, {1, 1, 1.0}});
+  const Genome self = make_genome(1, false, 1, {}, {{0, 0, 1, 1.0}, {1, 1, 1, 1.0}});
   EXPECT_THROW(Network(self, Activation::kTanh, NetworkMode::kFeedForward), UserError);
   EXPECT_NO_THROW(Network(g, Activation::kTanh, NetworkMode::kRecurrent));
 }
 
 TEST(NeatNetwork, PrunesNodesThatCannotReachAnOutput) {
-  const Genome g = make_genome(1, false, 1, {2, 3}, {{0, 1, 1.0}, {0, 2, 1.0}, {2, 3, 1.0}});
+  const Genome g =
+      make_genome(1, false, 1, {2, 3}, {{0, 0, 1, 1.0}, {1, 0, 2, 1.0}, {2, 2, 3, 1.0}});
   const Network net(g, Activation::kTanh, NetworkMode::kRecurrent);
   EXPECT_EQ(net.columns(), 2);
   EXPECT_EQ(net.connections(), 1);
@@ -167,9 +159,14 @@ TEST(NeatNetwork, NonFiniteInputsNeverReachOutputs) {
 
 TEST(NeatNetwork, HandBuiltXorIsSolved) {
   // h = s(in0 + in1 - 1.5) (AND), out = s(in0 + in1 - 2 h - 0.5)
-  const Genome g = make_genome(2, true, 1, {4}, {{0, 4, 1.0}, {1, 4, 1.0}, {2, 4, -1.5},
-                                                 {0, 3, 1.0}, {1, 3, 1.0}, {4, 3, -2.0},
-                                                 {2, 3, -0.5}});
+  const Genome g = make_genome(2, true, 1, {4},
+                               {{0, 0, 4, 1.0},
+                                {1, 1, 4, 1.0},
+                                {2, 2, 4, -1.5},
+                                {3, 0, 3, 1.0},
+                                {4, 1, 3, 1.0},
+                                {5, 4, 3, -2.0},
+                                {6, 2, 3, -0.5}});
   const tasks::Outcome o = tasks::evaluate_xor(g, tasks::xor_config());
   EXPECT_TRUE(o.solved);
   EXPECT_GT(o.fitness, 11.0);

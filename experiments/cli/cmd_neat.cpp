@@ -61,9 +61,8 @@ void print_summary(const std::string& task, const neat::tasks::BenchmarkSummary&
                                 "  mean hidden nodes  {:.2f}\n"
                                 "  mean connections   {:.2f}\n"
                                 "  wall seconds       {:.2f}\n",
-                                task, s.runs, s.population, s.mean_evaluations,
-                                s.worst_evaluations, s.failures, s.mean_hidden_nodes,
-                                s.mean_connections, s.wall_seconds)
+                                task, s.runs, s.population, s.mean_evaluations, s.worst_evaluations,
+                                s.failures, s.mean_hidden_nodes, s.mean_connections, s.wall_seconds)
                         .c_str());
 }
 
@@ -79,9 +78,9 @@ void run(const std::string& task_name, neat::Config config, const TaskFactory& m
   if (o.population > 0) config.population_size = o.population;
   config.validate();
   Progress progress("neat " + task_name, o.runs);
-  const auto summary = neat::tasks::run_benchmark(config, make_task(config), o.runs, o.generations, o.seed,
-                                                  o.threads,
-                                                  [&](int done) { progress.update(done); });
+  const auto summary =
+      neat::tasks::run_benchmark(config, make_task(config), o.runs, o.generations, o.seed,
+                                 o.threads, [&](int done) { progress.update(done); });
   progress.finish();
   print_summary(task_name, summary, o.json);
 }
@@ -97,7 +96,8 @@ void add_neat_command(CLI::App& app) {
       "xor", "XOR: evaluations until all four outputs are on the right side of 0.5");
   add_common_options(*xor_cmd, *xor_options);
   xor_cmd->callback([xor_options] {
-    run("xor", neat::tasks::xor_config(),
+    run(
+        "xor", neat::tasks::xor_config(),
         [](const neat::Config& c) -> neat::tasks::TaskFunction {
           return [c](const neat::Genome& g, uint64_t) { return neat::tasks::evaluate_xor(g, c); };
         },
@@ -116,7 +116,8 @@ void add_neat_command(CLI::App& app) {
   pole_cmd->add_option("--max-steps", pole_settings->max_steps, "Steps that count as balanced")
       ->check(CLI::Range(1, 100000000));
   pole_cmd->callback([pole_options, pole_settings] {
-    run("pole", neat::tasks::pole_config(),
+    run(
+        "pole", neat::tasks::pole_config(),
         [settings = *pole_settings](const neat::Config& c) -> neat::tasks::TaskFunction {
           return [c, settings](const neat::Genome& g, uint64_t) {
             return neat::tasks::evaluate_pole(g, c, settings);

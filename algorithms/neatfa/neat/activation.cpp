@@ -11,8 +11,8 @@ std::string_view activation_name(Activation a) {
 
 const std::vector<std::string>& activation_names() {
   // Order matches the enum.
-  static const std::vector<std::string> names = {"steepened_sigmoid", "sigmoid",
-                                                 "bipolar_sigmoid", "tanh"};
+  static const std::vector<std::string> names = {"steepened_sigmoid", "sigmoid", "bipolar_sigmoid",
+                                                 "tanh"};
   return names;
 }
 

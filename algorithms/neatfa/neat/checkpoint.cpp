@@ -140,8 +140,8 @@ EvolutionState checkpoint_from_json(const nlohmann::json& j, const std::string& 
     const std::string at = fmt::format("{}: species[{}]", where, k);
     Species sp;
     sp.id = json_field::unsigned_integer(species[k], "id", at);
-    sp.representative =
-        genome_from_json(json_field::member(species[k], "representative", at), at + ".representative");
+    sp.representative = genome_from_json(json_field::member(species[k], "representative", at),
+                                         at + ".representative");
     check_shape(sp.representative, s.config, at + ".representative");
     sp.best_fitness = json_field::number(species[k], "best_fitness", at);
     sp.stagnant_generations =

@@ -44,6 +44,7 @@ const RealKey kRealKeys[] = {
     {"weight_mutation_prob", &Config::weight_mutation_prob, 0.0, 1.0},
     {"weight_power", &Config::weight_power, 0.0, kBig},
     {"weight_replace_prob", &Config::weight_replace_prob, 0.0, 1.0},
+    {"weight_limit", &Config::weight_limit, 0.0, kBig},
     {"add_node_prob", &Config::add_node_prob, 0.0, 1.0},
     {"add_link_prob", &Config::add_link_prob, 0.0, 1.0},
     {"toggle_enable_prob", &Config::toggle_enable_prob, 0.0, 1.0},
@@ -56,8 +57,7 @@ const IntKey kIntKeys[] = {
     {"normalize_min_genes", &Config::normalize_min_genes, 0, std::numeric_limits<int>::max()},
     {"target_species", &Config::target_species, 0, 10000000},
     {"champion_copy_above", &Config::champion_copy_above, 0, std::numeric_limits<int>::max()},
-    {"stagnation_generations", &Config::stagnation_generations, 1,
-     std::numeric_limits<int>::max()},
+    {"stagnation_generations", &Config::stagnation_generations, 1, std::numeric_limits<int>::max()},
     {"add_link_attempts", &Config::add_link_attempts, 1, 100000},
 };
 const BoolKey kBoolKeys[] = {

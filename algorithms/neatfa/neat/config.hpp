@@ -53,13 +53,13 @@ struct Config {
   double threshold_min = 0.3;
 
   // --- Reproduction.
-  double survival_fraction = 0.2;     // the best floor(f * size) + 1 members of a species breed
-  int champion_copy_above = 5;        // a species with more members has its champion copied
-  double mutate_only_prob = 0.25;     // offspring made by mutation alone, without crossover
-  double mate_only_prob = 0.2;        // crossover offspring left unmutated
-  double interspecies_mating = 0.001; // crossover partner taken from another species
-  double mate_average_prob = 0.4;     // crossover averages matching weights (else picks one)
-  double disable_inherited = 0.75;    // an inherited gene disabled in either parent is disabled
+  double survival_fraction = 0.2;      // the best floor(f * size) + 1 members of a species breed
+  int champion_copy_above = 5;         // a species with more members has its champion copied
+  double mutate_only_prob = 0.25;      // offspring made by mutation alone, without crossover
+  double mate_only_prob = 0.2;         // crossover offspring left unmutated
+  double interspecies_mating = 0.001;  // crossover partner taken from another species
+  double mate_average_prob = 0.4;      // crossover averages matching weights (else picks one)
+  double disable_inherited = 0.75;     // an inherited gene disabled in either parent is disabled
 
   // --- Stagnation: a species whose best fitness has not risen for stagnation_generations
   // generations is stagnant; the species holding the generation's best genome never is.
@@ -71,14 +71,16 @@ struct Config {
   double weight_mutation_prob = 0.9;  // the genome's weights are mutated
   double weight_power = 2.5;          // perturbation uniform in (-p, p); replacement likewise
   double weight_replace_prob = 0.1;   // per weight: replaced instead of perturbed
+  double weight_limit = 8.0;          // mutated weights are clamped to +-limit (original NEAT)
   double add_node_prob = 0.03;
   double add_link_prob = 0.08;
-  int add_link_attempts = 20;        // random node pairs tried before add-link gives up
-  double toggle_enable_prob = 0.0;   // flips the enabled bit of one random connection
+  int add_link_attempts = 20;       // random node pairs tried before add-link gives up
+  double toggle_enable_prob = 0.0;  // flips the enabled bit of one random connection
 
   // The NEAT paper's settings (Stanley & Miikkulainen 2002) for XOR and pole balancing:
   // population 150, steepened sigmoid, bias node, no recurrence, stagnant species stop
-  // after 15 generations.
+  // after 15 generations. The paper does not give the perturbation size; this keeps the
+  // original code's 2.5 (tasks::xor_config() raises it, see there).
   static Config paper(int inputs, int outputs);
 
   // Errors (UserError) on values that are individually valid but inconsistent together.

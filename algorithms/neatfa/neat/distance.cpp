@@ -31,9 +31,10 @@ GeneAlignment align_genes(const Genome& a, const Genome& b) {
 double compatibility_distance(const Genome& a, const Genome& b, const Config& c) {
   const GeneAlignment r = align_genes(a, b);
   const std::size_t larger = std::max(a.connections.size(), b.connections.size());
-  const double n = c.normalize_distance && larger >= std::size_t(c.normalize_min_genes) && larger > 0
-                       ? static_cast<double>(larger)
-                       : 1.0;
+  const double n =
+      c.normalize_distance && larger >= std::size_t(c.normalize_min_genes) && larger > 0
+          ? static_cast<double>(larger)
+          : 1.0;
   const double w = r.matching > 0 ? r.weight_difference / r.matching : 0.0;
   return c.excess_coefficient * r.excess / n + c.disjoint_coefficient * r.disjoint / n +
          c.weight_coefficient * w;

@@ -32,8 +32,8 @@ Evolution::Evolution(EvolutionState state) : s_(std::move(state)) {
 }
 
 uint64_t Evolution::genome_seed(int index) const {
-  return derive_seed(s_.seed, {kTagGenome, static_cast<uint64_t>(s_.generation),
-                               static_cast<uint64_t>(index)});
+  return derive_seed(
+      s_.seed, {kTagGenome, static_cast<uint64_t>(s_.generation), static_cast<uint64_t>(index)});
 }
 
 const GenerationStats& Evolution::evaluate(Evaluator& evaluator) {
@@ -65,14 +65,18 @@ const GenerationStats& Evolution::evaluate(Evaluator& evaluator) {
   return stats_;
 }
 
-void Evolution::reproduce() { neat::reproduce(s_); }
+void Evolution::reproduce() {
+  neat::reproduce(s_);
+}
 
 const GenerationStats& Evolution::advance(Evaluator& evaluator) {
   if (s_.evaluated) reproduce();
   return evaluate(evaluator);
 }
 
-nlohmann::json Evolution::checkpoint() const { return checkpoint_to_json(s_); }
+nlohmann::json Evolution::checkpoint() const {
+  return checkpoint_to_json(s_);
+}
 
 void Evolution::save_checkpoint(const std::filesystem::path& path) const {
   neat::save_checkpoint(s_, path);

@@ -28,7 +28,7 @@ struct GenerationStats {
   double best_fitness = 0;
   double mean_fitness = 0;
   int species = 0;
-  double mean_nodes = 0;        // all nodes, inputs and bias included
+  double mean_nodes = 0;  // all nodes, inputs and bias included
   double mean_hidden_nodes = 0;
   double mean_connections = 0;  // enabled connections
   int64_t evaluations = 0;      // genomes evaluated in the run so far, this generation included

@@ -13,10 +13,10 @@ namespace forage::neat {
 
 struct EvolutionState {
   Config config;
-  uint64_t seed = 0;     // the master seed; genome i of generation g is evaluated with
-                         // derive_seed(seed, {kTagGenome, g, i})
-  int generation = 0;    // of `genomes`
-  bool evaluated = false;  // `fitness` holds the fitness of `genomes`
+  uint64_t seed = 0;        // the master seed; genome i of generation g is evaluated with
+                            // derive_seed(seed, {kTagGenome, g, i})
+  int generation = 0;       // of `genomes`
+  bool evaluated = false;   // `fitness` holds the fitness of `genomes`
   int64_t evaluations = 0;  // genomes evaluated so far, this generation included once evaluated
   std::vector<Genome> genomes;
   std::vector<double> fitness;

@@ -55,8 +55,8 @@ void Genome::validate(const std::string& where) const {
     if (n.id < 0) fail("{}: nodes[{}]: negative id {}", where, i, n.id);
     const int rank = static_cast<int>(n.type);
     if (rank < last_rank) {
-      fail("{}: nodes[{}]: {} node after a {} node (order: input, bias, output, hidden)", where,
-           i, node_type_name(n.type), node_type_name(static_cast<NodeType>(last_rank)));
+      fail("{}: nodes[{}]: {} node after a {} node (order: input, bias, output, hidden)", where, i,
+           node_type_name(n.type), node_type_name(static_cast<NodeType>(last_rank)));
     }
     last_rank = rank;
   }

@@ -30,7 +30,9 @@ int64_t integer(const nlohmann::json& j, const char* key, const std::string& whe
 
 uint64_t unsigned_integer(const nlohmann::json& j, const char* key, const std::string& where) {
   const auto& v = member(j, key, where);
-  if (!v.is_number_unsigned()) fail("{}.{}: must be a non-negative integer", where, key);
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0)) {
+    fail("{}.{}: must be a non-negative integer", where, key);
+  }
   return v.get<uint64_t>();
 }
 
@@ -84,6 +86,8 @@ nlohmann::json parse_json(const std::string& text, const std::string& where) {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     fail("{}: not valid JSON (byte {}): {}", where, e.byte, e.what());
+  } catch (const nlohmann::json::exception& e) {  // e.g. a number beyond double range
+    fail("{}: unreadable JSON: {}", where, e.what());
   }
 }
 
@@ -138,7 +142,8 @@ std::string genome_to_dot(const Genome& g) {
     const char* shape = n.type == NodeType::kHidden ? "circle" : "box";
     out += fmt::format("  n{} [label=\"{} {}\" shape={}];\n", n.id, node_type_name(n.type), n.id,
                        shape);
-    if (n.type == NodeType::kInput || n.type == NodeType::kBias) sources += fmt::format(" n{};", n.id);
+    if (n.type == NodeType::kInput || n.type == NodeType::kBias)
+      sources += fmt::format(" n{};", n.id);
     if (n.type == NodeType::kOutput) sinks += fmt::format(" n{};", n.id);
   }
   out += sources + " }\n" + sinks + " }\n";

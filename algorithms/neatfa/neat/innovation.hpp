@@ -12,7 +12,7 @@ namespace forage::neat {
 class InnovationTracker {
  public:
   struct Split {
-    int node;            // the new hidden node's id
+    int node;                // the new hidden node's id
     int64_t in_innovation;   // from -> node
     int64_t out_innovation;  // node -> to
   };

@@ -4,7 +4,9 @@
 
 namespace forage::neat {
 
-int fixed_node_count(const Config& c) { return c.inputs + (c.bias_node ? 1 : 0) + c.outputs; }
+int fixed_node_count(const Config& c) {
+  return c.inputs + (c.bias_node ? 1 : 0) + c.outputs;
+}
 
 InnovationTracker initial_tracker(const Config& c) {
   const int reserved =
@@ -27,7 +29,9 @@ void insert_node(Genome& g, const NodeGene& n) {
   g.nodes.insert(it, n);
 }
 
-bool is_source_only(NodeType t) { return t == NodeType::kInput || t == NodeType::kBias; }
+bool is_source_only(NodeType t) {
+  return t == NodeType::kInput || t == NodeType::kBias;
+}
 
 // Whether a connection from -> to is allowed by the recurrence settings.
 bool link_allowed(const Genome& g, const Config& c, int from, int to) {
@@ -42,9 +46,9 @@ bool initial_link(const Config& c, const NodeGene& from, const NodeGene& to) {
   if (is_source_only(to.type)) return false;
   if (is_source_only(from.type)) return true;
   if (c.initial_topology == InitialTopology::kMinimal) return false;
-  const bool forward = (from.type == NodeType::kHidden && to.type == NodeType::kOutput) ||
-                       (from.type == NodeType::kHidden && to.type == NodeType::kHidden &&
-                        from.id < to.id);
+  const bool forward =
+      (from.type == NodeType::kHidden && to.type == NodeType::kOutput) ||
+      (from.type == NodeType::kHidden && to.type == NodeType::kHidden && from.id < to.id);
   if (forward) return true;
   return c.allow_recurrent && (from.id != to.id || c.allow_self_loops);
 }
@@ -79,18 +83,26 @@ void mutate_weights(Genome& g, const Config& c, Rng& rng) {
     } else {
       conn.weight += delta;
     }
+    conn.weight = std::clamp(conn.weight, -c.weight_limit, c.weight_limit);
   }
 }
 
 bool mutate_add_node(Genome& g, Rng& rng, InnovationTracker& tracker) {
-  const int enabled = g.enabled_connections();
-  if (enabled == 0) return false;
-  int pick = static_cast<int>(rng.below(enabled));
+  // A connection from the bias is never split: the new node would see only a constant.
+  auto splittable = [&](const ConnectionGene& c) {
+    return c.enabled && g.nodes[g.node_index(c.from)].type != NodeType::kBias;
+  };
+  const auto candidates = std::count_if(g.connections.begin(), g.connections.end(), splittable);
+  if (candidates == 0) return false;
+  auto pick = static_cast<long>(rng.below(candidates));
   auto it = std::find_if(g.connections.begin(), g.connections.end(),
-                         [&](const ConnectionGene& c) { return c.enabled && pick-- == 0; });
-  it->enabled = false;
+                         [&](const ConnectionGene& c) { return splittable(c) && pick-- == 0; });
   const ConnectionGene old = *it;
   const InnovationTracker::Split s = tracker.split(old.innovation, old.from, old.to);
+  // This genome already made this split with this tracker (possible only when one genome is
+  // mutated twice in a generation): repeating it would duplicate the node.
+  if (g.node_index(s.node) >= 0) return false;
+  it->enabled = false;
   insert_node(g, {s.node, NodeType::kHidden});
   insert_connection(g, {s.in_innovation, old.from, s.node, 1.0, true});
   insert_connection(g, {s.out_innovation, s.node, old.to, old.weight, true});

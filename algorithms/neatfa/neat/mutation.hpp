@@ -21,10 +21,13 @@ Genome initial_genome(const Config& c, Rng& rng, InnovationTracker& tracker);
 // (and enable toggling).
 void mutate(Genome& g, const Config& c, Rng& rng, InnovationTracker& tracker);
 
-// Each weight perturbed by U(-power, power) or, with weight_replace_prob, replaced by one.
+// Each weight perturbed by U(-power, power) or, with weight_replace_prob, replaced by one;
+// then clamped to +-weight_limit.
 void mutate_weights(Genome& g, const Config& c, Rng& rng);
-// Splits a random enabled connection a -> b into a -> new (weight 1) and new -> b (the old
-// weight); the old one is disabled. False if there is no enabled connection.
+// Splits a random enabled connection a -> b (never one from the bias node, as in the original
+// NEAT code: the new node would see a constant; this matters on XOR) into a -> new (weight 1) and
+// new -> b (the old weight); the old one is disabled. False if there is no candidate, or if this
+// genome already holds the node this generation's tracker gives for the split.
 bool mutate_add_node(Genome& g, Rng& rng, InnovationTracker& tracker);
 // Adds a connection between a random pair not yet connected, with a weight in
 // (-weight_init_range, weight_init_range). Without allow_recurrent, a pair that would close a

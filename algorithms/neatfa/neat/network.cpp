@@ -8,7 +8,8 @@
 namespace forage::neat {
 namespace {
 
-using Block = Eigen::Array<float, Network::kBlock, 1>;
+template <int kLanes>
+using Block = Eigen::Array<float, kLanes, 1>;
 
 // Inputs beyond this are clamped and weights too: sums of finite terms then stay finite.
 constexpr float kValueLimit = 1e6f;
@@ -17,7 +18,8 @@ float clamp_weight(double w) {
   return static_cast<float>(std::clamp(w, double(-kValueLimit), double(kValueLimit)));
 }
 
-Block activate_block(Activation a, const Block& x) {
+template <int kLanes>
+Block<kLanes> activate_block(Activation a, const Block<kLanes>& x) {
   switch (a) {
     case Activation::kSteepenedSigmoid:
       return (1.0f + (-4.9f * x).exp()).inverse();
@@ -129,22 +131,38 @@ void Network::step(NetworkState& s) const {
     auto col = s.values_.col(i);
     col = (col == col).select(col.max(-kValueLimit).min(kValueLimit), 0.0f);  // NaN -> 0
   }
+  if (stride == kSmallBlock) {
+    run_blocks<kSmallBlock>(s);
+  } else {
+    run_blocks<kBlock>(s);
+  }
+  // Recurrent mode computes nodes in column order, so the new values are one contiguous run.
+  if (mode_ == NetworkMode::kRecurrent) {
+    s.values_.middleCols(first_output(), static_cast<int>(column_.size())) = s.next_;
+  }
+}
+
+// The hot loop: for each block of lanes, each computed node accumulates its weighted sources
+// in registers (a fixed-size Eigen array across lanes) and is activated once.
+template <int kLanes>
+void Network::run_blocks(NetworkState& s) const {
+  const int stride = s.stride_;
   const bool recurrent = mode_ == NetworkMode::kRecurrent;
   const float* values = s.values_.data();
   float* out = recurrent ? s.next_.data() : s.values_.data();
   const int computed = static_cast<int>(column_.size());
-  for (int base = 0; base < stride; base += kBlock) {
+  for (int base = 0; base < stride; base += kLanes) {
     for (int k = 0; k < computed; ++k) {
-      Block acc = Block::Zero();
+      Block<kLanes> acc = Block<kLanes>::Zero();
       for (int c = begin_[k]; c < begin_[k + 1]; ++c) {
-        acc += weight_[c] * Eigen::Map<const Block>(values + std::size_t(source_[c]) * stride + base);
+        acc += weight_[c] *
+               Eigen::Map<const Block<kLanes>>(values + std::size_t(source_[c]) * stride + base);
       }
       const int dst = recurrent ? k : column_[k];
-      Eigen::Map<Block>(out + std::size_t(dst) * stride + base) = activate_block(activation_, acc);
+      Eigen::Map<Block<kLanes>>(out + std::size_t(dst) * stride + base) =
+          activate_block<kLanes>(activation_, acc);
     }
   }
-  // Recurrent mode computes nodes in column order, so the new values are one contiguous run.
-  if (recurrent) s.values_.middleCols(first_output(), computed) = s.next_;
 }
 
 void Network::activate(NetworkState& s, std::span<const double> in, std::span<double> out) const {
@@ -158,7 +176,9 @@ void Network::activate(NetworkState& s, std::span<const double> in, std::span<do
 
 NetworkState::NetworkState(const Network& net, int lanes)
     : lanes_(lanes),
-      stride_((lanes + Network::kBlock - 1) / Network::kBlock * Network::kBlock),
+      stride_(lanes <= Network::kSmallBlock
+                  ? Network::kSmallBlock
+                  : (lanes + Network::kBlock - 1) / Network::kBlock * Network::kBlock),
       inputs_(net.inputs()),
       outputs_(net.outputs()),
       first_output_(net.first_output()),

@@ -39,8 +39,11 @@ class NetworkState;
 
 class Network {
  public:
-  // Lanes are processed in blocks of this many (a state's lane count is padded up to it).
+  // Lanes are processed in blocks of kBlock (a state's lane count is padded up to a multiple
+  // of it); states of at most kSmallBlock lanes use blocks of that size instead, so that
+  // one-lane use (e.g. a control task) does not pay for 16.
   static constexpr int kBlock = 16;
+  static constexpr int kSmallBlock = 4;
 
   // A UserError if mode is kFeedForward and a cycle can influence an output.
   Network(const Genome& genome, Activation activation, NetworkMode mode);
@@ -61,6 +64,8 @@ class Network {
  private:
   friend class NetworkState;
   int first_output() const { return inputs_ + (has_bias_ ? 1 : 0); }
+  template <int kLanes>
+  void run_blocks(NetworkState& s) const;
 
   Activation activation_;
   NetworkMode mode_;
@@ -94,7 +99,7 @@ class NetworkState {
  private:
   friend class Network;
   int lanes_;
-  int stride_;  // lanes padded to a multiple of Network::kBlock
+  int stride_;  // lanes padded to kSmallBlock or a multiple of kBlock
   int inputs_;
   int outputs_;
   int first_output_;

@@ -50,8 +50,8 @@ std::vector<double> species_scores(const EvolutionState& s, int best_index) {
     }
     double score = sum / static_cast<double>(sp.members.size());
     if (!holds_best && sp.stagnant_generations >= s.config.stagnation_generations) {
-      score *= s.config.stagnation_mode == StagnationMode::kPenalty ? s.config.stagnation_penalty
-                                                                     : 0.0;
+      score *=
+          s.config.stagnation_mode == StagnationMode::kPenalty ? s.config.stagnation_penalty : 0.0;
     }
     scores.push_back(score);
   }
@@ -125,7 +125,8 @@ class Breeder {
 void reproduce(EvolutionState& s) {
   if (!s.evaluated) throw std::logic_error("reproduce: the generation is not evaluated");
   const int best = best_genome_index(s.fitness);
-  const std::vector<int> counts = allot_offspring(species_scores(s, best), s.config.population_size);
+  const std::vector<int> counts =
+      allot_offspring(species_scores(s, best), s.config.population_size);
 
   InnovationTracker tracker(s.next_innovation, s.next_node_id);
   std::vector<Genome> children;

@@ -88,8 +88,7 @@ BenchmarkSummary run_benchmark(const Config& c, const TaskFunction& task, int ru
     s.mean_hidden_nodes /= solved;
     s.mean_connections /= solved;
   }
-  s.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }
 

@@ -13,7 +13,7 @@ struct RunResult {
   // Genomes evaluated up to and including the first solver (in population order) of the
   // solving generation, as the original code counts; the whole budget when unsolved.
   int64_t evaluations = 0;
-  int generations = 0;  // evaluated
+  int generations = 0;   // evaluated
   int hidden_nodes = 0;  // of the first solver
   int connections = 0;   // enabled, of the first solver
 };
@@ -21,7 +21,7 @@ struct RunResult {
 struct BenchmarkSummary {
   int runs = 0;
   int population = 0;
-  double mean_evaluations = 0;  // over solved runs
+  double mean_evaluations = 0;    // over solved runs
   int64_t worst_evaluations = 0;  // an unsolved run counts its whole budget
   int failures = 0;
   double mean_hidden_nodes = 0;  // of the solutions

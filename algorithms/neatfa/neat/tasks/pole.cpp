@@ -72,11 +72,13 @@ bool CartPole::failed() const {
 }
 
 std::array<double, 6> CartPole::inputs() const {
-  return {state_[0] / 4.8, state_[1] / 2.0, state_[2] / 0.52,
+  return {state_[0] / 4.8, state_[1] / 2.0,  state_[2] / 0.52,
           state_[3] / 2.0, state_[4] / 0.52, state_[5] / 2.0};
 }
 
-Config pole_config() { return Config::paper(6, 1); }
+Config pole_config() {
+  return Config::paper(6, 1);
+}
 
 Outcome evaluate_pole(const Genome& g, const Config& c, const PoleSettings& settings) {
   const Network net(g, c.activation,

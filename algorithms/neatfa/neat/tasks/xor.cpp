@@ -6,7 +6,11 @@
 
 namespace forage::neat::tasks {
 
-Config xor_config() { return Config::paper(2, 1); }
+Config xor_config() {
+  Config c = Config::paper(2, 1);
+  c.weight_power = 6.0;
+  return c;
+}
 
 Outcome evaluate_xor(const Genome& g, const Config& c) {
   static constexpr float kIn[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};

@@ -7,7 +7,9 @@
 
 namespace forage::neat::tasks {
 
-// The paper's settings for XOR.
+// The paper's settings for XOR, with weight perturbations of +-6 instead of +-2.5: the paper
+// does not state the size, and on XOR (steep sigmoid, saturating weights) the larger jumps
+// are what reach its figures (docs/neat.md has the measurements; the double pole wants 2.5).
 Config xor_config();
 // The four patterns run as four lanes of one feed-forward step.
 Outcome evaluate_xor(const Genome& g, const Config& c);
