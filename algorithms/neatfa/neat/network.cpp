@@ -18,15 +18,18 @@ float clamp_weight(double w) {
   return static_cast<float>(std::clamp(w, double(-kValueLimit), double(kValueLimit)));
 }
 
+// The sigmoids are written as tanh (1 / (1 + exp(-a x)) = (1 + tanh(a x / 2)) / 2): Eigen's
+// vectorised float tanh is a rational function, about three times cheaper than exp plus a
+// division, and the activation is a third of a step's cost.
 template <int kLanes>
 Block<kLanes> activate_block(Activation a, const Block<kLanes>& x) {
   switch (a) {
     case Activation::kSteepenedSigmoid:
-      return (1.0f + (-4.9f * x).exp()).inverse();
+      return 0.5f + 0.5f * (2.45f * x).tanh();
     case Activation::kSigmoid:
-      return (1.0f + (-x).exp()).inverse();
+      return 0.5f + 0.5f * (0.5f * x).tanh();
     case Activation::kBipolarSigmoid:
-      return 2.0f * (1.0f + (-x).exp()).inverse() - 1.0f;
+      return (0.5f * x).tanh();
     case Activation::kTanh:
       return x.tanh();
   }
@@ -143,9 +146,16 @@ void Network::step(NetworkState& s) const {
 }
 
 // The hot loop: for each block of lanes, each computed node accumulates its weighted sources
-// in registers (a fixed-size Eigen array across lanes) and is activated once.
+// in SIMD registers (kLanes / packet-size independent accumulators, which hides the latency
+// of the additions), then the block is activated in place.
 template <int kLanes>
 void Network::run_blocks(NetworkState& s) const {
+  namespace ei = Eigen::internal;
+  using Packet = typename ei::find_best_packet<float, kLanes>::type;
+  constexpr int kWidth = ei::unpacket_traits<Packet>::size;
+  constexpr int kPackets = kLanes / kWidth;
+  static_assert(kPackets * kWidth == kLanes);
+
   const int stride = s.stride_;
   const bool recurrent = mode_ == NetworkMode::kRecurrent;
   const float* values = s.values_.data();
@@ -153,14 +163,19 @@ void Network::run_blocks(NetworkState& s) const {
   const int computed = static_cast<int>(column_.size());
   for (int base = 0; base < stride; base += kLanes) {
     for (int k = 0; k < computed; ++k) {
-      Block<kLanes> acc = Block<kLanes>::Zero();
+      Packet acc[kPackets];
+      for (int p = 0; p < kPackets; ++p) acc[p] = ei::pset1<Packet>(0.0f);
       for (int c = begin_[k]; c < begin_[k + 1]; ++c) {
-        acc += weight_[c] *
-               Eigen::Map<const Block<kLanes>>(values + std::size_t(source_[c]) * stride + base);
+        const Packet w = ei::pset1<Packet>(weight_[c]);
+        const float* src = values + std::size_t(source_[c]) * stride + base;
+        for (int p = 0; p < kPackets; ++p) {
+          acc[p] = ei::padd(acc[p], ei::pmul(w, ei::ploadu<Packet>(src + p * kWidth)));
+        }
       }
-      const int dst = recurrent ? k : column_[k];
-      Eigen::Map<Block<kLanes>>(out + std::size_t(dst) * stride + base) =
-          activate_block<kLanes>(activation_, acc);
+      float* dst = out + std::size_t(recurrent ? k : column_[k]) * stride + base;
+      for (int p = 0; p < kPackets; ++p) ei::pstoreu(dst + p * kWidth, acc[p]);
+      Eigen::Map<Block<kLanes>> block(dst);
+      block = activate_block<kLanes>(activation_, block);
     }
   }
 }

@@ -21,7 +21,9 @@
 // output: the output sees the input one step later). State starts at 0 (bias 1).
 //
 // Inputs are sanitised in place (NaN -> 0, clamped to +-1e6) and every activation is bounded,
-// so NaN or infinity never reaches an output. Lanes are independent: a lane's results are
+// so NaN or infinity never reaches an output. Activations are computed in float with Eigen's
+// vectorised tanh (the sigmoids rewritten exactly in terms of it), within a few float ulps
+// of activate_scalar(). Lanes are independent: a lane's results are
 // bit-identical whatever B is and whatever the other lanes hold.
 #include <span>
 #include <vector>
@@ -41,9 +43,13 @@ class Network {
  public:
   // Lanes are processed in blocks of kBlock (a state's lane count is padded up to a multiple
   // of it); states of at most kSmallBlock lanes use blocks of that size instead, so that
-  // one-lane use (e.g. a control task) does not pay for 16.
-  static constexpr int kBlock = 16;
-  static constexpr int kSmallBlock = 4;
+  // one-lane use (e.g. a control task) does not pay for 32. 32 lanes give 8 independent SSE
+  // (4 AVX) accumulators per node, enough to hide the latency of the additions.
+  static constexpr int kBlock = 32;
+  // One SIMD packet (4 lanes with SSE, 8 with AVX, 16 with AVX-512): the same packet type as
+  // the big blocks, so that a lane's arithmetic is identical whatever the state's size.
+  static constexpr int kSmallBlock = Eigen::internal::unpacket_traits<
+      Eigen::internal::find_best_packet<float, kBlock>::type>::size;
 
   // A UserError if mode is kFeedForward and a cycle can influence an output.
   Network(const Genome& genome, Activation activation, NetworkMode mode);
