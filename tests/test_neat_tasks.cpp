@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "algorithms/neatfa/neat/tasks/benchmark.hpp"
 #include "algorithms/neatfa/neat/tasks/pole.hpp"
@@ -49,7 +50,7 @@ TEST(NeatTasks, PoleInputsAreScaled) {
   PoleSettings p;
   p.initial_angle_degrees = 1.0;
   const CartPole cart(p);
-  EXPECT_NEAR(cart.inputs()[2], (M_PI / 180) / 0.52, 1e-12);
+  EXPECT_NEAR(cart.inputs()[2], (std::numbers::pi / 180) / 0.52, 1e-12);
   EXPECT_EQ(cart.inputs()[0], 0.0);
 }
 
