@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FORAGE_WITH_MPI "Build the MPI evaluation backend when OpenMPI is found" ON)
-option(FORAGE_NATIVE "Optimise for the building machine's CPU (-march=native)" OFF)
+option(FORAGE_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
 
 # Every dependency is a Debian package (scripts/bootstrap installs them); nothing is fetched.
 find_package(Threads REQUIRED)

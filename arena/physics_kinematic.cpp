@@ -62,7 +62,7 @@ class KinematicEngine final : public PhysicsEngine {
   bool relax_contacts(std::vector<RobotPose>& poses) {
     const double contact = 2 * radius_;
     bool any = false;
-    for (const auto [i, j] : contacts_) {
+    for (const auto& [i, j] : contacts_) {
       Vec2 d = poses[j].position - poses[i].position;
       const double d2 = d.norm2();
       if (d2 >= contact * contact) continue;

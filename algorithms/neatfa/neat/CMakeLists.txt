@@ -6,3 +6,6 @@ add_library(forage_neat ${neat_sources})
 target_include_directories(forage_neat PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forage_neat PUBLIC forage_common Eigen3::Eigen nlohmann_json::nlohmann_json
   tomlplusplus::tomlplusplus fmt::fmt)
+# GCC 12 reports Eigen's AVX-512 tanh (min/max with a mask) as maybe-uninitialized with
+# -march=native: a false positive inside Eigen, not in our code.
+set_source_files_properties(network.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
