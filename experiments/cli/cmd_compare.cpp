@@ -24,6 +24,7 @@ namespace {
 
 struct CompareOptions {
   std::string out = "out/compare";
+  std::string scale = "standard";
   int threads = 0;
   bool no_plot = false;
 };
@@ -49,7 +50,7 @@ void compare(const CompareOptions& o) {
   if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
   const ExperimentSpec spec = load_experiment(std::string(FORAGE_SOURCE_DIR) + "/experiments/compare.toml");
   ExperimentOptions options;
-  options.scale = "standard";
+  options.scale = o.scale;
   options.out = o.out;
   options.force = true;  // a comparison is cheap to redo: always fresh
   auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
@@ -69,6 +70,7 @@ void add_compare_command(CLI::App& app) {
   auto opts = std::make_shared<CompareOptions>();
   CLI::App* c = app.add_subcommand("compare", "Compare CPFA, DDSA and NeatFA in the same arena (the main job)");
   c->add_option("--out", opts->out, "Output folder")->capture_default_str();
+  c->add_option("--scale", opts->scale, "standard (10 full trials each) or smoke")->capture_default_str();
   c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
   c->add_flag("--no-plot", opts->no_plot, "Skip the figures");
   c->callback([opts] { compare(*opts); });
