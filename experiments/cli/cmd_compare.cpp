@@ -33,7 +33,7 @@ void print_table(const std::filesystem::path& summary) {
   std::istringstream in(read_file(summary));
   std::string line;
   std::getline(in, line);
-  std::printf("%-8s %-26s %-15s %6s %10s %8s\n", "label", "controller", "distribution", "robots",
+  std::printf("%-13s %-26s %-15s %6s %10s %8s\n", "label", "controller", "distribution", "robots",
               "percent", "sd");
   while (std::getline(in, line)) {
     std::vector<std::string> f;
@@ -41,7 +41,7 @@ void print_table(const std::filesystem::path& summary) {
     std::string cell;
     while (std::getline(ss, cell, ',')) f.push_back(cell);
     if (f.size() < 11) continue;
-    std::printf("%-8s %-26s %-15s %6s %9.2f%% %8.2f\n", f[1].c_str(), f[3].c_str(), f[6].c_str(),
+    std::printf("%-13s %-26s %-15s %6s %9.2f%% %8.2f\n", f[1].c_str(), f[3].c_str(), f[6].c_str(),
                 f[7].c_str(), std::stod(f[9]), std::stod(f[10]));
   }
 }
