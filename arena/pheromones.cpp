@@ -25,22 +25,28 @@ void PheromoneField::lay(Vec2 position, int64_t tick) {
 }
 
 void PheromoneField::expire(int64_t tick) {
-  while (!markers_.empty() && tick - markers_.front().birth_tick >= lifetime_ticks_) {
-    markers_.pop_front();
-    ++base_serial_;
+  while (first_live_ < markers_.size() &&
+         tick - markers_[first_live_].birth_tick >= lifetime_ticks_) {
+    ++first_live_;
+  }
+  if (first_live_ >= 1024 && 2 * first_live_ >= markers_.size()) {
+    markers_.erase(markers_.begin(), markers_.begin() + static_cast<std::ptrdiff_t>(first_live_));
+    base_serial_ += static_cast<int64_t>(first_live_);
+    first_live_ = 0;
   }
 }
 
 double PheromoneField::weight(std::size_t k, int64_t tick) const {
-  return std::exp(-decay_per_tick_ * static_cast<double>(tick - markers_[k].birth_tick));
+  return std::exp(-decay_per_tick_ * static_cast<double>(tick - birth_tick(k)));
 }
 
 bool PheromoneField::any_within(Vec2 p, double radius) const {
-  if (markers_.empty()) return false;
+  if (size() == 0) return false;
   const double r2 = radius * radius;
+  const int64_t oldest_live = base_serial_ + static_cast<int64_t>(first_live_);
   bool found = false;
   grid_.for_each_cell_near(p, radius, [&](int cell) {
-    for (int64_t s = newest_in_cell_[cell]; !found && s >= base_serial_;) {
+    for (int64_t s = newest_in_cell_[cell]; !found && s >= oldest_live;) {
       const Marker& m = markers_[static_cast<std::size_t>(s - base_serial_)];
       if (distance2(m.position, p) <= r2) found = true;
       s = m.older_in_cell;

@@ -4,7 +4,6 @@
 // rate, so they expire in the order they were laid: the field is a queue, and each grid cell
 // links its markers newest first, so a look-up stops at the first expired one.
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include "arena/geometry.hpp"
@@ -23,12 +22,12 @@ class PheromoneField {
   bool any_within(Vec2 p, double radius) const;
 
   // The live markers, oldest first: index k in [0, size()).
-  std::size_t size() const { return markers_.size(); }
-  Vec2 position(std::size_t k) const { return markers_[k].position; }
-  int64_t birth_tick(std::size_t k) const { return markers_[k].birth_tick; }
+  std::size_t size() const { return markers_.size() - first_live_; }
+  Vec2 position(std::size_t k) const { return markers_[first_live_ + k].position; }
+  int64_t birth_tick(std::size_t k) const { return markers_[first_live_ + k].birth_tick; }
   double weight(std::size_t k, int64_t tick) const;
   // Serial number of marker k: unique for the trial, in laying order (for traces).
-  int64_t serial(std::size_t k) const { return base_serial_ + static_cast<int64_t>(k); }
+  int64_t serial(std::size_t k) const { return base_serial_ + static_cast<int64_t>(first_live_ + k); }
   int64_t laid_total() const { return base_serial_ + static_cast<int64_t>(markers_.size()); }
   int64_t lifetime_ticks() const { return lifetime_ticks_; }
 
@@ -40,8 +39,11 @@ class PheromoneField {
   };
   GridGeometry grid_;
   std::vector<int64_t> newest_in_cell_;
-  std::deque<Marker> markers_;
-  int64_t base_serial_ = 0;  // serial of markers_.front()
+  // A queue in a vector (a deque's indexing is slow on the look-up path): expired markers
+  // before first_live_ are dropped in bulk once they are half the vector.
+  std::vector<Marker> markers_;
+  std::size_t first_live_ = 0;
+  int64_t base_serial_ = 0;  // serial of markers_[0]
   double decay_per_tick_ = 0.0;
   int64_t lifetime_ticks_ = INT64_MAX;
 };
