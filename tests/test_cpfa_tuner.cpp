@@ -93,19 +93,21 @@ TEST(CpfaGa, ImprovesOnItsInitialPopulation) {
   EXPECT_EQ(r.best.fitness, r.rows.back().best);
 }
 
-TEST(CpfaGa, SameResultsForOneAndTwoThreads) {
+TEST(CpfaGa, SameResultsForOneTwoAndFourThreads) {
   const TuningConfig c = parse_tuning_config(ga_config(8, 4, 120), "ga.toml");
   auto one = make_thread_backend(1);
-  auto two = make_thread_backend(2);
   const TuningResult a = run_cpfa_ga(c, *one, nullptr);
-  const TuningResult b = run_cpfa_ga(c, *two, nullptr);
-  ASSERT_EQ(a.rows.size(), b.rows.size());
-  for (std::size_t i = 0; i < a.rows.size(); ++i) {
-    EXPECT_EQ(a.rows[i].best, b.rows[i].best);
-    EXPECT_EQ(a.rows[i].mean, b.rows[i].mean);
-    EXPECT_EQ(a.rows[i].stddev, b.rows[i].stddev);
+  for (int threads : {2, 4}) {
+    auto backend = make_thread_backend(threads);
+    const TuningResult b = run_cpfa_ga(c, *backend, nullptr);
+    ASSERT_EQ(a.rows.size(), b.rows.size());
+    for (std::size_t i = 0; i < a.rows.size(); ++i) {
+      EXPECT_EQ(a.rows[i].best, b.rows[i].best) << threads;
+      EXPECT_EQ(a.rows[i].mean, b.rows[i].mean) << threads;
+      EXPECT_EQ(a.rows[i].stddev, b.rows[i].stddev) << threads;
+    }
+    EXPECT_EQ(a.best.genes, b.best.genes) << threads;
   }
-  EXPECT_EQ(a.best.genes, b.best.genes);
 }
 
 TEST(CpfaNlopt, EachAlgorithmFinishesWithinItsBudget) {

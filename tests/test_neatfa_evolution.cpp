@@ -56,12 +56,14 @@ TEST(NeatfaEvolution, ImprovesOnItsFirstGeneration) {
   EXPECT_TRUE(fs::exists(out / "timing.csv"));
 }
 
-TEST(NeatfaEvolution, SameSeedSameRunWithOneOrTwoThreads) {
+TEST(NeatfaEvolution, SameSeedSameRunWithOneTwoOrFourThreads) {
   const auto c = read_neatfa_evolution_config(kSmoke, "smoke.toml");
-  const fs::path one = fresh_dir("one"), two = fresh_dir("two");
+  const fs::path one = fresh_dir("one"), two = fresh_dir("two"), four = fresh_dir("four");
   run_neatfa_evolution(c, one, *make_thread_backend(1), false);
   run_neatfa_evolution(c, two, *make_thread_backend(2), false);
+  run_neatfa_evolution(c, four, *make_thread_backend(4), false);
   expect_same_outputs(one, two);
+  expect_same_outputs(one, four);
 }
 
 TEST(NeatfaEvolution, ResumedRunEqualsUninterruptedRun) {
