@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
@@ -50,12 +52,16 @@ std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
 class Experiments : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = new fs::path(scratch("smoke"));
+    // One folder per process: ctest runs this suite's tests as parallel processes.
+    root_ = new fs::path(scratch("smoke-" + std::to_string(::getpid())));
     for (const char* name : {"experiment1", "experiment2", "experiment3"}) {
       ASSERT_EQ(run(std::string(name) + ".toml", *root_ / name), ExperimentOutcome::finished);
     }
   }
-  static void TearDownTestSuite() { delete root_; }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+  }
   static fs::path* root_;
 };
 fs::path* Experiments::root_ = nullptr;
