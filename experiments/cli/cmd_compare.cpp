@@ -10,6 +10,7 @@
 #include "common/interrupt.hpp"
 #include "common/parallel.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/scenario.hpp"
 #include "experiments/runner/experiment_runner.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
@@ -47,13 +48,12 @@ void print_table(const std::filesystem::path& summary) {
 }
 
 void compare(const CompareOptions& o) {
-  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
   const ExperimentSpec spec = load_experiment(std::string(FORAGE_SOURCE_DIR) + "/experiments/compare.toml");
   ExperimentOptions options;
   options.scale = o.scale;
   options.out = o.out;
   options.force = true;  // a comparison is cheap to redo: always fresh
-  auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
+  auto backend = make_thread_backend(thread_count(o.threads));
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   print_table(options.out / "summary.csv");

@@ -27,11 +27,10 @@ std::string command_line(const EvolveCpfaOptions& o, uint64_t seed) {
 }
 
 void evolve_cpfa(const EvolveCpfaOptions& o) {
-  if (o.threads < 0 || o.threads > 1024)
-    fail("--threads: must be between 0 and 1024, got {}", o.threads);
+  const int threads = thread_count(o.threads);
   TuningConfig config = load_tuning_config(o.config_file);
   if (!o.seed.empty()) config.seed = parse_seed(o.seed, "--seed");
-  auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
+  auto backend = make_thread_backend(threads);
   TuningOutput output(o.out_dir, config, command_line(o, config.seed));
   const TuningResult result = run_cpfa_tuner(config, *backend, &output);
   output.finish(result);

@@ -8,6 +8,7 @@
 #include "common/interrupt.hpp"
 #include "common/parallel.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/scenario.hpp"
 
 namespace forage::cli {
 namespace {
@@ -20,9 +21,8 @@ struct EvolveNeatfaOptions {
 };
 
 void evolve_neatfa(const EvolveNeatfaOptions& o) {
-  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
   const auto config = read_neatfa_evolution_config(read_file(o.config), o.config);
-  auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
+  auto backend = make_thread_backend(thread_count(o.threads));
   install_stop_handlers();
   if (run_neatfa_evolution(config, o.out, *backend, o.resume) == RunOutcome::interrupted) {
     std::fprintf(stderr,

@@ -6,6 +6,7 @@
 #include "common/interrupt.hpp"
 #include "common/parallel.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/scenario.hpp"
 #include "experiments/runner/experiment_runner.hpp"
 
 namespace forage::cli {
@@ -21,7 +22,6 @@ struct ExperimentCliOptions {
 };
 
 void experiment(const ExperimentCliOptions& o) {
-  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
   const ExperimentSpec spec = load_experiment(o.file);
   budget_of(spec, o.scale);  // an unknown scale fails before anything is written
   ExperimentOptions options;
@@ -29,7 +29,7 @@ void experiment(const ExperimentCliOptions& o) {
   options.out = o.out.empty() ? "out/" + spec.name + "-" + o.scale : o.out;
   options.resume = o.resume;
   options.force = o.force;
-  auto backend = make_thread_backend(o.threads > 0 ? o.threads : default_thread_count());
+  auto backend = make_thread_backend(thread_count(o.threads));
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   std::printf("%s (%s scale): results in %s (trials.csv, summary.csv, manifest.json)\n",

@@ -41,7 +41,7 @@ std::vector<TrialResult> run_traced(const RunOptions& o, const Scenario& sc,
 
 void run(const RunOptions& o) {
   if (o.trials < 1 || o.trials > 1'000'000) fail("--trials: must be between 1 and 1000000, got {}", o.trials);
-  if (o.threads < 0 || o.threads > 1024) fail("--threads: must be between 0 and 1024, got {}", o.threads);
+  const int threads = thread_count(o.threads);
   if (o.trace_file.empty() && o.trace_every != 1) fail("--trace-every: needs --trace FILE");
   if (!o.trace_file.empty() && o.trials != 1) {
     fail("--trace: records one trial; use --trials 1 (got {})", o.trials);
@@ -53,7 +53,6 @@ void run(const RunOptions& o) {
   std::vector<TrialSpec> specs;
   for (int k = 0; k < o.trials; ++k) specs.push_back({trial_seed(sc->seed, k), sc->distribution});
   const auto start = std::chrono::steady_clock::now();
-  const int threads = o.threads > 0 ? o.threads : default_thread_count();
   const auto results = o.trace_file.empty() ? run_trials(*sc->algorithm, sc->setup, specs, threads)
                                             : run_traced(o, *sc, specs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

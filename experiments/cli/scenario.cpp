@@ -5,6 +5,7 @@
 
 #include "algorithms/registry.hpp"
 #include "common/error.hpp"
+#include "common/parallel.hpp"
 
 namespace forage::cli {
 
@@ -31,6 +32,13 @@ uint64_t parse_seed(const std::string& text, const std::string& flag) {
     fail("{}: expected a non-negative integer seed, got '{}'", flag, text);
   }
   return v;
+}
+
+int thread_count(int requested) {
+  if (requested < 0 || requested > 1024) {
+    fail("--threads: must be between 0 and 1024, got {}", requested);
+  }
+  return requested > 0 ? requested : default_thread_count();
 }
 
 std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& o) {

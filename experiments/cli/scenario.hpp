@@ -46,4 +46,7 @@ std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& options);
 
 uint64_t parse_seed(const std::string& text, const std::string& flag);
 
+// The --threads value: 0 means every core; out of [0, 1024] is a UserError.
+int thread_count(int requested);
+
 }  // namespace forage::cli
