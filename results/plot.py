@@ -63,6 +63,22 @@ def save(fig, out, name):
     print(os.path.join(out, name + ".png"))
 
 
+def size_curve(ax, points, label, colour):
+    """points: {robots: (mean, sd)}, drawn as a line with error bars."""
+    pts = sorted(points.items())
+    ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts],
+                marker="o", capsize=3, label=label, color=colour)
+
+
+def finish_size_axes(ax, title):
+    ax.set_xlabel("swarm size (robots)")
+    ax.set_ylabel("seeds collected (%)")
+    ax.set_title(title)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+
+
 def figure6(rows, out):
     series = {}
     for r in rows:
@@ -76,15 +92,8 @@ def figure6(rows, out):
     for name in ["CPFA", "DDSA", "NeatFA", "NeatFA (general)"] + sorted(series):
         if name not in series:
             continue
-        pts = sorted(series.pop(name).items())
-        ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts],
-                    marker="o", capsize=3, label=name, color=COLOURS.get(name))
-    ax.set_xlabel("swarm size (robots)")
-    ax.set_ylabel("seeds collected (%)")
-    ax.set_title("Semi-clustered distribution: performance against swarm size")
-    ax.set_ylim(bottom=0)
-    ax.grid(alpha=0.3)
-    ax.legend()
+        size_curve(ax, series.pop(name), name, COLOURS.get(name))
+    finish_size_axes(ax, "Semi-clustered distribution: performance against swarm size")
     save(fig, out, "figure6")
 
 
@@ -127,15 +136,8 @@ def figure8(rows, out):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for d in DISTRIBUTIONS:
         if d in lines:
-            pts = sorted(lines[d].items())
-            ax.errorbar([p[0] for p in pts], [p[1][0] for p in pts], yerr=[p[1][1] for p in pts],
-                        marker="o", capsize=3, label=d, color=COLOURS[d])
-    ax.set_xlabel("swarm size (robots)")
-    ax.set_ylabel("seeds collected (%)")
-    ax.set_title("General NeatFA controller across swarm sizes")
-    ax.set_ylim(bottom=0)
-    ax.grid(alpha=0.3)
-    ax.legend()
+            size_curve(ax, lines[d], d, COLOURS[d])
+    finish_size_axes(ax, "General NeatFA controller across swarm sizes")
     save(fig, out, "figure8")
 
 
