@@ -2,6 +2,8 @@
 // writing its folder.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -56,6 +58,7 @@ TEST(CpfaCli, EvolveWritesGenerationsAndALoadableBestSet) {
       std::string(FORAGE_SOURCE_DIR) + "/algorithms/cpfa/tuning/smoke-ga.toml";
   const std::string args = "evolve cpfa --config " + config + " --out " + (dir / "out").string() +
                            " --threads 2 --seed 5";
+  ::unsetenv("FORAGE_QUIET");  // CI sets it; this test checks the progress line
   const Outcome run = forage(args);
   ASSERT_EQ(run.status, 0) << run.output;
   const std::string csv = read_file(dir / "out" / "generations.csv");
