@@ -115,6 +115,17 @@ void validate_world_config(const WorldConfig& c, const std::string& source) {
   }
 }
 
+void check_distribution_names(const TomlReader& table, std::string_view key,
+                              const std::vector<std::string>& names, const WorldConfig& config) {
+  for (const auto& name : names) {
+    try {
+      config.distribution(name);
+    } catch (const UserError& e) {
+      table.error(key, e.what());
+    }
+  }
+}
+
 WorldConfig load_world_config(const std::string& path) {
   TomlReader root = TomlReader::from_file(path);
   WorldConfig config;

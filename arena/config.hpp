@@ -3,6 +3,7 @@
 // the simulation uses lives here, so that a TOML file can change any of them.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace forage {
@@ -72,5 +73,8 @@ void read_world_config(TomlReader& table, WorldConfig& config);
 // Loads a world configuration file: a [world] table (every key optional) and nothing else.
 WorldConfig load_world_config(const std::string& path);
 void validate_world_config(const WorldConfig& config, const std::string& source);
+// A UserError naming `key` of `table` unless every name is one of config's distributions.
+void check_distribution_names(const TomlReader& table, std::string_view key,
+                              const std::vector<std::string>& names, const WorldConfig& config);
 
 }  // namespace forage

@@ -195,13 +195,7 @@ NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, cons
   e.finish();
   TomlReader w = root.table("world");
   read_world_config(w, c.world);
-  for (const auto& d : c.distributions) {
-    try {
-      c.world.distribution(d);
-    } catch (const UserError& err) {
-      fail("{}: evolution.distributions: {}", source, err.what());
-    }
-  }
+  check_distribution_names(e, "distributions", c.distributions, c.world);
   TomlReader n = root.table("neat");
   c.neat = neat::read_config(n);
   if (c.neat.inputs != kNeatInputCount || c.neat.outputs != 3) {

@@ -31,17 +31,6 @@ std::map<std::string, std::string> read_settings(TomlReader& parent) {
   return out;
 }
 
-void check_distributions(TomlReader& t, const char* key, const std::vector<std::string>& names,
-                         const WorldConfig& world) {
-  for (const auto& n : names) {
-    try {
-      world.distribution(n);
-    } catch (const UserError& e) {
-      t.error(key, e.what());
-    }
-  }
-}
-
 Budget read_budget(TomlReader& t) {
   Budget b;
   t.get("neatfa_population", b.neatfa_population, 2, 100000);
@@ -84,7 +73,7 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
     if (!t.get_choice("algorithm", c.algorithm, algorithms)) t.error("algorithm", "missing");
     t.get_choice("train", c.train, {"evolve", "none", "file"});
     t.get("distributions", c.distributions);
-    check_distributions(t, "distributions", c.distributions, s.world);
+    check_distribution_names(t, "distributions", c.distributions, s.world);
     t.get("per_distribution", c.per_distribution);
     t.get("robots", c.robots, 1, 10000);
     t.get_choice("environments", c.environments, {"fresh", "fixed"});
@@ -112,7 +101,7 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
     t.get("label", v.label);
     t.get("controllers", v.controllers);
     t.get("distributions", v.distributions);
-    check_distributions(t, "distributions", v.distributions, s.world);
+    check_distribution_names(t, "distributions", v.distributions, s.world);
     t.get("robots", v.robots, 1, 10000);
     t.get("at_training_size", v.at_training_size);
     t.get("from_experiment", v.from_experiment);
