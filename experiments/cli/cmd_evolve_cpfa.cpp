@@ -7,7 +7,6 @@
 #include "algorithms/cpfa/tuner.hpp"
 #include "algorithms/cpfa/tuning_output.hpp"
 #include "common/error.hpp"
-#include "common/parallel.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/scenario.hpp"
 

@@ -4,7 +4,6 @@
 
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
-#include "common/parallel.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/scenario.hpp"
 #include "experiments/runner/experiment_runner.hpp"

@@ -9,7 +9,6 @@
 
 #include "arena/trace.hpp"
 #include "common/error.hpp"
-#include "common/parallel.hpp"
 #include "common/stats.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/scenario.hpp"
