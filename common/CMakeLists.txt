@@ -3,6 +3,7 @@ add_library(forage_common
   evaluation.cpp
   interrupt.cpp
   line_file.cpp
+  mpi_launch.cpp
   parallel.cpp
   progress.cpp
   settings.cpp
@@ -11,3 +12,10 @@ add_library(forage_common
 target_include_directories(forage_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forage_common PUBLIC fmt::fmt tomlplusplus::tomlplusplus Threads::Threads
   ZLIB::ZLIB)
+# The MPI backend when OpenMPI was found (FORAGE_WITH_MPI), else entry points that refuse mpirun.
+if(MPI_CXX_FOUND)
+  target_sources(forage_common PRIVATE mpi_backend.cpp)
+  target_link_libraries(forage_common PUBLIC MPI::MPI_CXX)
+else()
+  target_sources(forage_common PRIVATE mpi_none.cpp)
+endif()

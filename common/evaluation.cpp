@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "common/error.hpp"
+#include "common/mpi.hpp"
 #include "common/parallel.hpp"
 
 namespace forage {
@@ -68,6 +69,11 @@ JobRunner make_job_runner(const Job& job) {
 
 std::unique_ptr<EvaluationBackend> make_thread_backend(int threads) {
   return std::make_unique<ThreadBackend>(threads);
+}
+
+std::unique_ptr<EvaluationBackend> make_backend(int requested_threads) {
+  if (mpi_active()) return make_mpi_backend(requested_threads);
+  return make_thread_backend(requested_threads > 0 ? requested_threads : default_thread_count());
 }
 
 }  // namespace forage

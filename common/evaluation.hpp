@@ -41,4 +41,8 @@ class EvaluationBackend {
 // threads == 1: serial, in this thread. Otherwise a pool of `threads` threads.
 std::unique_ptr<EvaluationBackend> make_thread_backend(int threads);
 
+// What commands use: the MPI backend on rank 0 of an MPI job, else threads. Threads per process
+// (0: its share of the cores).
+std::unique_ptr<EvaluationBackend> make_backend(int requested_threads);
+
 }  // namespace forage

@@ -9,9 +9,15 @@
 
 namespace forage {
 
+namespace {
+int g_processes_per_node = 1;
+}
+
+void set_processes_per_node(int processes) { g_processes_per_node = std::max(processes, 1); }
+
 int default_thread_count() {
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
+  const int hw = static_cast<int>(std::thread::hardware_concurrency());
+  return std::max(hw / g_processes_per_node, 1);
 }
 
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {

@@ -10,7 +10,9 @@ namespace forage {
 
 void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
 
-// The thread count to use when the user did not say: every core.
+// The thread count to use when the user did not say: every core, or this process's share of
+// them when several processes share the machine (MPI ranks on one node).
 int default_thread_count();
+void set_processes_per_node(int processes);
 
 }  // namespace forage

@@ -13,7 +13,8 @@ foreach(src ${test_sources})
   endif()
   target_compile_definitions(${name} PRIVATE
     FORAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    FORAGE_BINARY="$<TARGET_FILE:forage>")
+    FORAGE_BINARY="$<TARGET_FILE:forage>"
+    FORAGE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()
 

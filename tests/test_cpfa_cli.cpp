@@ -62,7 +62,7 @@ TEST(CpfaCli, EvolveWritesGenerationsAndALoadableBestSet) {
   const Outcome run = forage(args);
   ASSERT_EQ(run.status, 0) << run.output;
   const std::string csv = read_file(dir / "out" / "generations.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "generation,best,mean,std,evaluations,wall_seconds");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "generation,best,mean,std,evaluations");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3 generations
   EXPECT_NE(run.output.find("eta"), std::string::npos);
   const std::string best = read_file(dir / "out" / "best.toml");

@@ -26,7 +26,7 @@ std::string describe_budget(const TuningConfig& c) {
 }  // namespace
 
 std::string describe_tuned_set(const TuningConfig& c, const TunedSet& best, long evaluations,
-                               double wall_seconds, const std::string& command) {
+                               const std::string& command) {
   const EvaluationSettings& e = c.evaluation;
   const int seeds = c.world.distribution(e.distribution).seed_count();
   const double per_trial = best.fitness / e.trials;
@@ -36,10 +36,10 @@ std::string describe_tuned_set(const TuningConfig& c, const TunedSet& best, long
       "tuner: {}; seed {}\n"
       "evaluation: {} robots, {}, {} trials of {} s per evaluation, {} physics\n"
       "fitness: {} seeds delivered over the {} trials ({:.1f} per trial, {:.2f} % collected), {}\n"
-      "after {} evaluations, {:.0f} s",
+      "after {} evaluations",
       command, describe_budget(c), c.seed, e.robots, e.distribution, e.trials, c.world.duration_s,
       physics_name(e.physics), best.fitness, e.trials, per_trial, 100.0 * per_trial / seeds,
-      best.how, evaluations, wall_seconds);
+      best.how, evaluations);
 }
 
 TuningOutput::TuningOutput(std::filesystem::path dir, const TuningConfig& config,
@@ -60,18 +60,19 @@ TuningOutput::TuningOutput(std::filesystem::path dir, const TuningConfig& config
   // The text as given, headed by the command, whose --seed may override tuner.seed.
   write_file_atomically(dir_ / "config.toml", fmt::format("# run as: {} (seed {})\n{}", command_,
                                                           config.seed, config.text));
-  append_line_durably(dir_ / "generations.csv",
-                      "generation,best,mean,std,evaluations,wall_seconds");
+  // Wall time goes to its own file: everything else is byte-identical for any backend.
+  append_line_durably(dir_ / "generations.csv", "generation,best,mean,std,evaluations");
+  append_line_durably(dir_ / "timing.csv", "generation,wall_seconds");
 }
 
 void TuningOutput::on_row(const TuningRow& r, const TunedSet& best) {
   append_line_durably(dir_ / "generations.csv",
-                      fmt::format("{},{},{:.4f},{:.4f},{},{:.3f}", r.generation, r.best, r.mean,
-                                  r.stddev, r.evaluations, r.wall_seconds));
+                      fmt::format("{},{},{:.4f},{:.4f},{}", r.generation, r.best, r.mean,
+                                  r.stddev, r.evaluations));
+  append_line_durably(dir_ / "timing.csv", fmt::format("{},{:.3f}", r.generation, r.wall_seconds));
   write_file_atomically(
       dir_ / "best.toml",
-      format_cpfa_params(from_genes(best.genes), describe_tuned_set(*config_, best, r.evaluations,
-                                                                    r.wall_seconds, command_)));
+      format_cpfa_params(from_genes(best.genes), describe_tuned_set(*config_, best, r.evaluations, command_)));
   progress_.update(r.evaluations, fmt::format("generation {}  best {}  mean {:.1f}", r.generation,
                                               r.best, r.mean));
 }

@@ -2,6 +2,7 @@
 // What a tuning run leaves in its output folder, written as it goes:
 //   generations.csv  one row per generation (appended durably: a crash loses at most one row)
 //   best.toml        the current best parameter set, a loadable --params file (atomic rewrite)
+//   timing.csv       wall seconds per generation (apart, so that the rest is reproducible)
 //   config.toml      the configuration the run used
 // and a progress line with the ETA on stderr.
 #include <filesystem>
@@ -29,6 +30,6 @@ class TuningOutput final : public TuningObserver {
 
 // The comment block of a tuned parameter file: how, on what and with which budget.
 std::string describe_tuned_set(const TuningConfig& config, const TunedSet& best, long evaluations,
-                               double wall_seconds, const std::string& command);
+                               const std::string& command);
 
 }  // namespace forage

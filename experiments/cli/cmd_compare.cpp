@@ -52,7 +52,7 @@ void compare(const CompareOptions& o) {
   options.scale = o.scale;
   options.out = o.out;
   options.force = true;  // a comparison is cheap to redo: always fresh
-  auto backend = make_thread_backend(thread_count(o.threads));
+  auto backend = make_backend(checked_threads(o.threads));
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   print_table(options.out / "summary.csv");

@@ -26,10 +26,10 @@ std::string command_line(const EvolveCpfaOptions& o, uint64_t seed) {
 }
 
 void evolve_cpfa(const EvolveCpfaOptions& o) {
-  const int threads = thread_count(o.threads);
+  const int threads = checked_threads(o.threads);
   TuningConfig config = load_tuning_config(o.config_file);
   if (!o.seed.empty()) config.seed = parse_seed(o.seed, "--seed");
-  auto backend = make_thread_backend(threads);
+  auto backend = make_backend(threads);
   TuningOutput output(o.out_dir, config, command_line(o, config.seed));
   const TuningResult result = run_cpfa_tuner(config, *backend, &output);
   output.finish(result);

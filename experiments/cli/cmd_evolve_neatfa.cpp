@@ -21,7 +21,7 @@ struct EvolveNeatfaOptions {
 
 void evolve_neatfa(const EvolveNeatfaOptions& o) {
   const auto config = read_neatfa_evolution_config(read_file(o.config), o.config);
-  auto backend = make_thread_backend(thread_count(o.threads));
+  auto backend = make_backend(checked_threads(o.threads));
   install_stop_handlers();
   if (run_neatfa_evolution(config, o.out, *backend, o.resume) == RunOutcome::interrupted) {
     std::fprintf(stderr,

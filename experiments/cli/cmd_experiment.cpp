@@ -28,7 +28,7 @@ void experiment(const ExperimentCliOptions& o) {
   options.out = o.out.empty() ? "out/" + spec.name + "-" + o.scale : o.out;
   options.resume = o.resume;
   options.force = o.force;
-  auto backend = make_thread_backend(thread_count(o.threads));
+  auto backend = make_backend(checked_threads(o.threads));
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   std::printf("%s (%s scale): results in %s (trials.csv, summary.csv, manifest.json)\n",

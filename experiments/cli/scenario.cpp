@@ -34,11 +34,15 @@ uint64_t parse_seed(const std::string& text, const std::string& flag) {
   return v;
 }
 
-int thread_count(int requested) {
+int checked_threads(int requested) {
   if (requested < 0 || requested > 1024) {
     fail("--threads: must be between 0 and 1024, got {}", requested);
   }
-  return requested > 0 ? requested : default_thread_count();
+  return requested;
+}
+
+int thread_count(int requested) {
+  return checked_threads(requested) > 0 ? requested : default_thread_count();
 }
 
 std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& o) {

@@ -46,7 +46,9 @@ std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& options);
 
 uint64_t parse_seed(const std::string& text, const std::string& flag);
 
-// The --threads value: 0 means every core; out of [0, 1024] is a UserError.
+// The --threads value checked: out of [0, 1024] is a UserError; 0 means every core.
+int checked_threads(int requested);
+// The --threads value resolved to a count.
 int thread_count(int requested);
 
 }  // namespace forage::cli

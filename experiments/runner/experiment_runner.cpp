@@ -21,6 +21,7 @@
 #include "common/progress.hpp"
 #include "common/rng.hpp"
 #include "common/stats.hpp"
+#include "experiments/runner/trial_job.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
 #define FORAGE_SOURCE_DIR "."
@@ -151,19 +152,19 @@ void train_cpfa(const ExperimentSpec& spec, const Budget& b, const Variant& v, E
   write_file_atomically(v.dir / "done", "");
 }
 
-std::shared_ptr<const Algorithm> algorithm_of(const Variant& v, const EvaluationSpec& e,
-                                              const WorldConfig& world) {
-  Settings s;
-  for (const auto& [k, val] : v.settings) s.set(k, val);
-  for (const auto& [k, val] : e.settings) s.set(k, val);
+// The algorithm settings a variant is evaluated with; files by absolute path, so that any
+// process (an MPI rank started elsewhere) finds them.
+std::map<std::string, std::string> settings_of(const Variant& v, const EvaluationSpec& e) {
+  std::map<std::string, std::string> s = v.settings;
+  for (const auto& [k, val] : e.settings) s[k] = val;
+  const std::string file_key = v.algorithm == "neatfa" ? "genome" : "params";
   if (v.train == "evolve") {
-    s.set(v.algorithm == "neatfa" ? "genome" : "params",
-          (v.dir / (v.algorithm == "neatfa" ? "champion.json" : "best.toml")).string());
+    s[file_key] = fs::absolute(v.dir / (v.algorithm == "neatfa" ? "champion.json" : "best.toml")).string();
   } else if (v.train == "file") {
     const fs::path file = fs::path(v.file).is_absolute() ? fs::path(v.file) : fs::path(FORAGE_SOURCE_DIR) / v.file;
-    s.set(v.algorithm == "neatfa" ? "genome" : "params", file.string());
+    s[file_key] = fs::absolute(file).string();
   }
-  return make_algorithm(v.algorithm, s, world);
+  return s;
 }
 
 ordered_json variant_json(const Variant& v, const fs::path& out) {
@@ -219,21 +220,22 @@ struct Group {
   fs::path file;
 };
 
-std::string evaluate_group(const ExperimentSpec& spec, const Budget& b, const Group& g,
-                           const WorldConfig& world, int threads) {
-  auto algorithm = algorithm_of(g.variant, *g.evaluation, world);
-  std::vector<TrialSpec> trials;
-  const Distribution* d = &world.distribution(g.distribution);
+std::vector<std::string> trial_payloads(const ExperimentSpec& spec, const Budget& b, const Group& g) {
+  TrialRequest request{g.variant.algorithm, settings_of(g.variant, *g.evaluation), g.distribution, g.robots, 0};
+  std::vector<std::string> payloads;
   for (int k = 0; k < b.eval_trials; ++k) {
     // The same environments for every controller evaluated at this size and distribution.
-    trials.push_back({derive_seed(spec.seed, {kTagEnvironment, name_hash(g.distribution),
-                                              static_cast<uint64_t>(g.robots), static_cast<uint64_t>(k)}),
-                      d});
+    request.seed = derive_seed(spec.seed, {kTagEnvironment, name_hash(g.distribution),
+                                           static_cast<uint64_t>(g.robots), static_cast<uint64_t>(k)});
+    payloads.push_back(encode_trial_request(request));
   }
-  const auto results = run_trials(*algorithm, {&world, g.robots, PhysicsKind::kinematic, 0}, trials, threads);
+  return payloads;
+}
+
+std::string group_csv(const ExperimentSpec& spec, const Group& g, std::span<const std::string> results_text) {
   std::string csv;
-  for (std::size_t k = 0; k < results.size(); ++k) {
-    const auto& r = results[k];
+  for (std::size_t k = 0; k < results_text.size(); ++k) {
+    const TrialResult r = decode_trial_result(results_text[k]);
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f}\n", spec.name, g.label,
                        g.variant.algorithm, g.variant.id, g.variant.trained_on, g.variant.trained_robots,
                        g.distribution, g.robots, k, r.seed, r.deliveries, r.percent_collected, r.fitness,
@@ -313,8 +315,14 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
 
 }  // namespace
 
+void register_job_kinds() {
+  register_algorithm_jobs();
+  register_experiment_trial_job();
+}
+
 ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOptions& o,
                                  EvaluationBackend& backend) {
+  register_job_kinds();
   const Budget& b = budget_of(spec, o.scale);
   prepare_folder(spec, o);
   const auto start = std::chrono::steady_clock::now();
@@ -390,14 +398,26 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
                        e.from_experiment.empty() ? spec.name : e.from_experiment);
     }
   }
+  // In waves of several groups, so that every thread (and rank) has trials to run; each group's
+  // file is written as soon as its wave is done, and a resumed run skips it.
+  const Job job = experiment_trial_job(spec, o.scale);
+  const std::size_t wave_trials = 4 * static_cast<std::size_t>(std::max(backend.threads(), 1));
   Progress progress(fmt::format("{} evaluations", spec.name), static_cast<long>(groups.size()));
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    const Group& g = groups[i];
-    if (!fs::exists(g.file)) {
-      write_file_atomically(g.file, evaluate_group(spec, b, g, world, backend.threads()));
+  for (std::size_t i = 0; i < groups.size();) {
+    std::vector<const Group*> wave;
+    std::vector<std::string> payloads;
+    for (; i < groups.size() && payloads.size() < wave_trials; ++i) {
+      if (fs::exists(groups[i].file)) continue;
+      wave.push_back(&groups[i]);
+      for (auto& p : trial_payloads(spec, b, groups[i])) payloads.push_back(std::move(p));
     }
-    progress.update(static_cast<long>(i + 1), g.variant.id);
-    if (stop_requested() && i + 1 < groups.size()) return interrupted();
+    const std::vector<std::string> results = backend.run(job, payloads);
+    for (std::size_t w = 0; w < wave.size(); ++w) {
+      const auto slice = std::span(results).subspan(w * b.eval_trials, b.eval_trials);
+      write_file_atomically(wave[w]->file, group_csv(spec, *wave[w], slice));
+    }
+    progress.update(static_cast<long>(i), wave.empty() ? "" : wave.back()->variant.id);
+    if (stop_requested() && i < groups.size()) return interrupted();
   }
   progress.finish();
 

@@ -27,6 +27,10 @@ struct ExperimentOptions {
 
 enum class ExperimentOutcome { finished, interrupted };
 
+// Registers every job kind a forage process can be asked to evaluate (the algorithms' trainers
+// and the experiment trials): what an MPI worker rank must know before it serves.
+void register_job_kinds();
+
 ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOptions& options,
                                  EvaluationBackend& backend);
 
