@@ -77,15 +77,28 @@ class Reader {
   std::size_t at_ = 0;
 };
 
-void sleep_briefly() { std::this_thread::sleep_for(std::chrono::microseconds(100)); }
+// Sleeps between polls, longer the longer nothing arrives (50 us up to 2 ms): answers come
+// back quickly, and a rank waiting through a long evaluation costs next to no CPU.
+class Backoff {
+ public:
+  void wait() {
+    std::this_thread::sleep_for(std::chrono::microseconds(us_));
+    us_ = std::min(2 * us_, 2000);
+  }
+  void reset() { us_ = 50; }
+
+ private:
+  int us_ = 50;
+};
 
 // Waits (without spinning a core) for a message from `source` (or any) and receives it.
 std::string receive(int source, MPI_Status& status) {
   int ready = 0;
+  Backoff backoff;
   for (;;) {
     MPI_Iprobe(source, MPI_ANY_TAG, MPI_COMM_WORLD, &ready, &status);
     if (ready) break;
-    sleep_briefly();
+    backoff.wait();
   }
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);
@@ -254,6 +267,7 @@ class MpiBackend final : public EvaluationBackend {
       MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, dest, tag,
                 MPI_COMM_WORLD, &request);
     };
+    Backoff backoff;
     while (round.done.load() < round.payloads.size() && !round.stop) {
       for (int r = 1; r < g_size; ++r) {
         Worker& w = workers_[r];
@@ -285,9 +299,10 @@ class MpiBackend final : public EvaluationBackend {
       MPI_Status status;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &ready, &status);
       if (!ready) {
-        sleep_briefly();
+        backoff.wait();
         continue;
       }
+      backoff.reset();
       receive_result(status, round);
     }
     for (auto& [buffer, request] : sends) MPI_Wait(&request, MPI_STATUS_IGNORE);
