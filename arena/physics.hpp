@@ -40,16 +40,20 @@ RobotPose drive(RobotPose pose, WheelSpeeds wheels, double wheel_separation_m, d
 class PhysicsEngine {
  public:
   virtual ~PhysicsEngine() = default;
-  // Advances one tick. `poses` holds every robot's pose and is updated in place; `neighbours`
-  // indexes the poses as they were before this step (an engine may use it as a broad phase).
+  // Advances one tick. `poses` holds every robot's pose and is updated in place; `near` lists
+  // each robot's neighbours as they were before this step (an engine may use it as a broad
+  // phase: it covers at least contact_reach_m(config)).
   virtual void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
-                    const DynamicGrid& neighbours) = 0;
+                    const NeighbourLists& near) = 0;
 };
 
 // One engine per trial: Box2D is deterministic only for the same creation order, so a fresh
 // world is built for every trial from the robots' initial poses.
 std::unique_ptr<PhysicsEngine> make_physics_engine(PhysicsKind kind, const WorldConfig& config,
                                                    const std::vector<RobotPose>& initial);
+
+// How far apart (per axis) two robots may be at the start of a tick and touch at its end.
+double contact_reach_m(const WorldConfig& config);
 
 std::unique_ptr<PhysicsEngine> make_kinematic_engine(const WorldConfig& config);
 std::unique_ptr<PhysicsEngine> make_box2d_engine(const WorldConfig& config,

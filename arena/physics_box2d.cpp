@@ -50,7 +50,7 @@ class Box2dEngine final : public PhysicsEngine {
   }
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
-            const DynamicGrid& /*neighbours: Box2D has its own broad phase*/) override {
+            const NeighbourLists& /*near: Box2D has its own broad phase*/) override {
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       // The velocity that carries the body along the chord of this tick's arc, so that free
       // motion matches the exact differential-drive path at every tick.

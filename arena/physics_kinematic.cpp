@@ -3,6 +3,7 @@
 // Cost is linear in the number of robots: neighbours come from a uniform grid.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <utility>
 
 #include "arena/physics.hpp"
@@ -18,15 +19,16 @@ class KinematicEngine final : public PhysicsEngine {
         wall_(c.arena_half_m - c.robot_radius_m),
         separation_(c.wheel_separation_m),
         dt_(c.dt_s()),
-        max_step_m_(c.max_wheel_speed_mps * c.dt_s()) {}
+        reach_(contact_reach_m(c)) {}
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
-            const DynamicGrid& neighbours) override {
+            const NeighbourLists& near) override {
+    if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
     for (std::size_t i = 0; i < poses.size(); ++i) {
       poses[i] = drive(poses[i], wheels[i], separation_, dt_);
       clamp_to_walls(poses[i].position);
     }
-    find_contacts(poses, neighbours);
+    find_contacts(poses, near);
     // A robot moves at most a few millimetres a tick, so contacts are shallow: a few relaxation
     // passes over this tick's contacts settle even a crowd at the nest. A contact that a push
     // creates is found next tick.
@@ -41,20 +43,19 @@ class KinematicEngine final : public PhysicsEngine {
     p.y = std::clamp(p.y, -wall_, wall_);
   }
 
-  // Every pair of robots closer than two radii, each pair once (i < j). The grid holds the
-  // positions before this tick's motion, in which each robot moved at most one step, so every
-  // contact is within two radii plus two steps there.
-  void find_contacts(const std::vector<RobotPose>& poses, const DynamicGrid& before) {
+  // Every pair of robots closer than two radii, each pair once (i < j). The lists hold the
+  // neighbours before this tick's motion, in which each robot moved at most one step, so every
+  // contact is among them (within contact_reach_m).
+  void find_contacts(const std::vector<RobotPose>& poses, const NeighbourLists& before) {
     const double contact2 = 4 * radius_ * radius_;
-    const double reach = 2 * radius_ + 2 * max_step_m_ + 1e-9;
     contacts_.clear();
     for (std::size_t i = 0; i < poses.size(); ++i) {
-      before.for_each_near(before.point(i), reach, [&](int j) {
+      for (const int j : before.of(i)) {
         if (static_cast<std::size_t>(j) > i &&
             distance2(poses[i].position, poses[j].position) < contact2) {
           contacts_.push_back({static_cast<int>(i), j});
         }
-      });
+      }
     }
   }
 
@@ -82,7 +83,7 @@ class KinematicEngine final : public PhysicsEngine {
     return any;
   }
 
-  double radius_, wall_, separation_, dt_, max_step_m_;
+  double radius_, wall_, separation_, dt_, reach_;
   std::vector<std::pair<int, int>> contacts_;
 };
 

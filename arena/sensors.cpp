@@ -76,11 +76,10 @@ void World::sense_range(int i, RobotObservation& o) const {
   const double seen = 2 * r + reach;
   Vec2 nearest_robot_rel{0.0, 0.0};
   double nearest_robot_gap = std::numeric_limits<double>::infinity();
-  neighbours_.for_each_near(pose.position, seen, [&](int j) {
-    if (j == i) return;
+  for (const int j : near_.of(static_cast<std::size_t>(i))) {
     const Vec2 d = poses_[j].position - pose.position;
     const double d2 = d.norm2();
-    if (d2 >= seen * seen) return;
+    if (d2 >= seen * seen) continue;
     const double g = std::max(0.0, std::sqrt(d2) - 2 * r);
     const double ahead = d.x * dir.x + d.y * dir.y;
     const double left = dir.x * d.y - dir.y * d.x;
@@ -90,7 +89,7 @@ void World::sense_range(int i, RobotObservation& o) const {
       nearest_robot_gap = g;
       nearest_robot_rel = {ahead, left};
     }
-  });
+  }
   if (nearest_robot_gap < reach) {
     o.obstacle_gap_m = nearest_robot_gap;
     o.obstacle_direction = nearest_robot_rel;

@@ -2,8 +2,10 @@
 // Uniform grids over the arena, so that neighbour look-ups cost O(1) per query whatever the
 // number of robots, seeds or pheromones.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "arena/geometry.hpp"
@@ -29,13 +31,20 @@ class GridGeometry {
   }
   int cell_of(Vec2 p) const { return coord(p.y) * dim_ + coord(p.x); }
 
+  // The cells that overlap the square of half-width r around p: columns x0..x1, rows y0..y1.
+  struct Range {
+    int x0, x1, y0, y1;
+  };
+  Range cells_near(Vec2 p, double r) const {
+    return {coord(p.x - r), coord(p.x + r), coord(p.y - r), coord(p.y + r)};
+  }
+
   // Calls f(cell) for every cell that overlaps the square of half-width r around p.
   template <typename F>
   void for_each_cell_near(Vec2 p, double r, F&& f) const {
-    const int x0 = coord(p.x - r), x1 = coord(p.x + r);
-    const int y0 = coord(p.y - r), y1 = coord(p.y + r);
-    for (int cy = y0; cy <= y1; ++cy) {
-      for (int cx = x0; cx <= x1; ++cx) f(cy * dim_ + cx);
+    const Range c = cells_near(p, r);
+    for (int cy = c.y0; cy <= c.y1; ++cy) {
+      for (int cx = c.x0; cx <= c.x1; ++cx) f(cy * dim_ + cx);
     }
   }
 
@@ -43,6 +52,44 @@ class GridGeometry {
   int dim_ = 1;
   double half_ = 1.0;
   double inv_cell_ = 0.5;
+};
+
+// One bit per cell, row by row, set for the cells that hold something: a look-up skips empty
+// cells a word at a time (most seed cells are empty: seeds are clustered, then collected).
+// Cells are visited row by row, left to right, as a plain double loop would.
+class CellBits {
+ public:
+  CellBits() = default;
+  explicit CellBits(int dim)
+      : dim_(dim), words_((dim + 63) / 64), bits_(static_cast<std::size_t>(words_) * dim, 0) {}
+
+  void set(int cx, int cy) { word(cx, cy) |= uint64_t{1} << (cx & 63); }
+  void clear(int cx, int cy) { word(cx, cy) &= ~(uint64_t{1} << (cx & 63)); }
+
+  template <typename F>
+  void for_each_set(GridGeometry::Range r, F&& f) const {
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      const uint64_t* row = bits_.data() + static_cast<std::size_t>(cy) * words_;
+      for (int cx = r.x0; cx <= r.x1;) {
+        const uint64_t rest = row[cx >> 6] >> (cx & 63);
+        if (rest == 0) {
+          cx = (cx | 63) + 1;  // nothing more in this word
+          continue;
+        }
+        cx += std::countr_zero(rest);
+        if (cx > r.x1) break;
+        f(cy * dim_ + cx);
+        ++cx;
+      }
+    }
+  }
+
+ private:
+  uint64_t& word(int cx, int cy) { return bits_[static_cast<std::size_t>(cy) * words_ + cx / 64]; }
+
+  int dim_ = 1;
+  int words_ = 1;
+  std::vector<uint64_t> bits_;
 };
 
 // Points that move every tick (robots): rebuilt each tick in O(n), clearing only the cells it
@@ -69,6 +116,7 @@ class DynamicGrid {
 
   template <typename F>
   void for_each_near(Vec2 p, double r, F&& f) const {
+    // A robot's few neighbour cells are seldom empty enough for CellBits to pay.
     geom_.for_each_cell_near(p, r, [&](int c) {
       for (int i = head_[c]; i >= 0; i = next_[i]) f(i);
     });
@@ -78,7 +126,7 @@ class DynamicGrid {
   void index() {
     for (int c : used_) head_[c] = -1;
     used_.clear();
-    next_.assign(points_.size(), -1);
+    next_.resize(points_.size());  // every entry is written below
     // Insert in reverse so that each cell's list runs in increasing index order.
     for (int i = static_cast<int>(points_.size()) - 1; i >= 0; --i) {
       const int c = geom_.cell_of(points_[i]);
@@ -95,27 +143,69 @@ class DynamicGrid {
   std::vector<int> used_;
 };
 
-// Points fixed for a whole trial (seeds), stored cell by cell (compressed rows). Removal is the
-// caller's business (a flag per point); the grid only answers "which points are near".
+// For every indexed point, the other points of the grid cells that overlap the square of
+// half-width `half_width` around it, in the grid's visiting order. Built once per tick and
+// shared by the range sensors and the kinematic engine's contact search, which would otherwise
+// each walk the grid. A query over a smaller square finds its points here in the same order
+// (its cells are a sub-rectangle of these, visited row by row), among farther ones that its
+// distance test drops, so sharing changes no result.
+class NeighbourLists {
+ public:
+  void build(const DynamicGrid& grid, std::size_t count, double half_width) {
+    half_width_ = half_width;
+    start_.resize(count + 1);
+    items_.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+      start_[i] = static_cast<int>(items_.size());
+      grid.for_each_near(grid.point(i), half_width, [&](int j) {
+        if (static_cast<std::size_t>(j) != i) items_.push_back(j);
+      });
+    }
+    start_[count] = static_cast<int>(items_.size());
+  }
+  double half_width() const { return half_width_; }
+  std::span<const int> of(std::size_t i) const {
+    return {items_.data() + start_[i], items_.data() + start_[i + 1]};
+  }
+
+ private:
+  double half_width_ = 0.0;
+  std::vector<int> start_;
+  std::vector<int> items_;
+};
+
+// Points fixed for a whole trial (seeds), stored cell by cell (compressed rows). A point can be
+// retired (a seed picked up): look-ups then skip the cells whose points are all retired, but
+// still visit retired points in the other cells, so callers keep their own flag per point.
 class StaticGrid {
  public:
   StaticGrid() = default;
   StaticGrid(double half_extent, double min_cell, const std::vector<Vec2>& points)
-      : geom_(half_extent, min_cell), start_(geom_.cell_count() + 1, 0) {
-    std::vector<int> cell(points.size());
+      : geom_(half_extent, min_cell),
+        start_(geom_.cell_count() + 1, 0),
+        cell_(points.size()),
+        live_(geom_.cell_count(), 0),
+        occupied_(geom_.dim()) {
     for (std::size_t i = 0; i < points.size(); ++i) {
-      cell[i] = geom_.cell_of(points[i]);
-      ++start_[cell[i] + 1];
+      cell_[i] = geom_.cell_of(points[i]);
+      ++start_[cell_[i] + 1];
+      if (live_[cell_[i]]++ == 0) occupied_.set(cell_[i] % geom_.dim(), cell_[i] / geom_.dim());
     }
     for (int c = 0; c < geom_.cell_count(); ++c) start_[c + 1] += start_[c];
     items_.resize(points.size());
     std::vector<int> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < points.size(); ++i) items_[fill[cell[i]]++] = static_cast<int>(i);
+    for (std::size_t i = 0; i < points.size(); ++i) items_[fill[cell_[i]]++] = static_cast<int>(i);
+  }
+
+  // Point i no longer needs to be found (call once per point).
+  void retire(int i) {
+    const int c = cell_[i];
+    if (--live_[c] == 0) occupied_.clear(c % geom_.dim(), c / geom_.dim());
   }
 
   template <typename F>
   void for_each_near(Vec2 p, double r, F&& f) const {
-    geom_.for_each_cell_near(p, r, [&](int c) {
+    occupied_.for_each_set(geom_.cells_near(p, r), [&](int c) {
       for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
     });
   }
@@ -124,6 +214,9 @@ class StaticGrid {
   GridGeometry geom_;
   std::vector<int> start_;
   std::vector<int> items_;
+  std::vector<int> cell_;  // of each point
+  std::vector<int> live_;  // points not retired, per cell
+  CellBits occupied_;      // cells with a point not retired
 };
 
 }  // namespace forage

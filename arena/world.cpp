@@ -51,7 +51,9 @@ World::World(const WorldSetup& s)
       neighbours_(s.config->arena_half_m,
                   2 * std::max(2 * s.config->robot_radius_m + s.config->range_reach_m,
                                2 * s.config->robot_radius_m +
-                                   2 * s.config->max_wheel_speed_mps * s.config->dt_s())) {
+                                   2 * s.config->max_wheel_speed_mps * s.config->dt_s())),
+      near_half_m_(std::max(2 * s.config->robot_radius_m + s.config->range_reach_m,
+                            contact_reach_m(*s.config))) {
   if (s.seeds) {
     seeds_ = *s.seeds;
   } else {
@@ -93,7 +95,7 @@ void World::step(std::span<const RobotCommand> commands) {
       pheromones_.lay(c.pheromone_point, tick_);
     }
   }
-  physics_->step(poses_, wheels_, neighbours_);
+  physics_->step(poses_, wheels_, near_);
   index_robots();
   ++tick_;
   pick_up_and_deliver();
@@ -105,6 +107,7 @@ void World::step(std::span<const RobotCommand> commands) {
 
 void World::index_robots() {
   neighbours_.rebuild(poses_, [](const RobotPose& p) { return p.position; });
+  near_.build(neighbours_, poses_.size(), near_half_m_);
 }
 
 void World::pick_up_and_deliver() {
@@ -130,6 +133,7 @@ void World::pick_up_and_deliver() {
       });
       if (best >= 0) {
         seed_state_[best] = SeedState::carried;
+        seed_grid_.retire(best);
         carrying_[i] = best;
         picked_up_[i] = 1;
         ++pickups_;

@@ -92,9 +92,12 @@ class World {
   std::vector<SeedEvent> events_;
   PheromoneField pheromones_;
   std::unique_ptr<PhysicsEngine> physics_;
-  // The robots' positions at the start of the tick: the range sensors' look-up and the
-  // kinematic engine's broad phase. Rebuilt once per tick, after the robots move.
+  // The robots' positions at the start of the tick, and each robot's neighbours in it: the
+  // range sensors' look-up and the kinematic engine's broad phase. Rebuilt once per tick, after
+  // the robots move.
   DynamicGrid neighbours_;
+  NeighbourLists near_;
+  double near_half_m_;
   int64_t tick_ = 0;
   int pickups_ = 0;
   int deliveries_ = 0;
