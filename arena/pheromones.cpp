@@ -9,6 +9,7 @@ PheromoneField::PheromoneField(double arena_half_m, double decay_per_s, double m
                                int ticks_per_second)
     : grid_(arena_half_m, 0.1, 512),
       newest_in_cell_(grid_.cell_count(), -1),
+      live_cells_(grid_.dim()),
       decay_per_tick_(decay_per_s / ticks_per_second) {
   if (decay_per_s > 0) {
     // Expired once exp(-decay * age) <= min_weight, i.e. age >= ln(1 / min_weight) / decay.
@@ -18,15 +19,21 @@ PheromoneField::PheromoneField(double arena_half_m, double decay_per_s, double m
 }
 
 void PheromoneField::lay(Vec2 position, int64_t tick) {
-  const int cell = grid_.cell_of(position);
+  const int cx = grid_.coord(position.x), cy = grid_.coord(position.y);
+  const int cell = cy * grid_.dim() + cx;
   const int64_t serial = laid_total();
-  markers_.push_back({position, tick, newest_in_cell_[cell]});
+  markers_.push_back({position, tick, newest_in_cell_[cell], cell});
   newest_in_cell_[cell] = serial;
+  live_cells_.set(cx, cy);
 }
 
 void PheromoneField::expire(int64_t tick) {
   while (first_live_ < markers_.size() &&
          tick - markers_[first_live_].birth_tick >= lifetime_ticks_) {
+    const int cell = markers_[first_live_].cell;
+    if (newest_in_cell_[cell] == base_serial_ + static_cast<int64_t>(first_live_)) {
+      live_cells_.clear(cell % grid_.dim(), cell / grid_.dim());  // its newest marker is gone
+    }
     ++first_live_;
   }
   if (first_live_ >= 1024 && 2 * first_live_ >= markers_.size()) {
@@ -44,15 +51,14 @@ bool PheromoneField::any_within(Vec2 p, double radius) const {
   if (size() == 0) return false;
   const double r2 = radius * radius;
   const int64_t oldest_live = base_serial_ + static_cast<int64_t>(first_live_);
-  bool found = false;
-  grid_.for_each_cell_near(p, radius, [&](int cell) {
-    for (int64_t s = newest_in_cell_[cell]; !found && s >= oldest_live;) {
+  return live_cells_.find_set(grid_.cells_near(p, radius), [&](int cell) {
+    for (int64_t s = newest_in_cell_[cell]; s >= oldest_live;) {
       const Marker& m = markers_[static_cast<std::size_t>(s - base_serial_)];
-      if (distance2(m.position, p) <= r2) found = true;
+      if (distance2(m.position, p) <= r2) return true;
       s = m.older_in_cell;
     }
+    return false;
   });
-  return found;
 }
 
 }  // namespace forage

@@ -2,7 +2,8 @@
 // The pheromone field (SPEC 1): point markers whose weight decays as exp(-lambda * age) and
 // which vanish once the weight falls to the minimum. All markers of a field share one decay
 // rate, so they expire in the order they were laid: the field is a queue, and each grid cell
-// links its markers newest first, so a look-up stops at the first expired one.
+// links its markers newest first, so a look-up stops at the first expired one. A cell whose
+// newest marker expires is empty, and look-ups skip it.
 #include <cstdint>
 #include <vector>
 
@@ -36,9 +37,11 @@ class PheromoneField {
     Vec2 position;
     int64_t birth_tick;
     int64_t older_in_cell;  // serial of the next older marker in the same cell, or -1
+    int cell;
   };
   GridGeometry grid_;
   std::vector<int64_t> newest_in_cell_;
+  CellBits live_cells_;  // cells holding a live marker: look-ups skip the others
   // A queue in a vector (a deque's indexing is slow on the look-up path): expired markers
   // before first_live_ are dropped in bulk once they are half the vector.
   std::vector<Marker> markers_;

@@ -66,8 +66,9 @@ class CellBits {
   void set(int cx, int cy) { word(cx, cy) |= uint64_t{1} << (cx & 63); }
   void clear(int cx, int cy) { word(cx, cy) &= ~(uint64_t{1} << (cx & 63)); }
 
+  // Calls stop(cell) for the set cells of the range until it returns true; returns whether it did.
   template <typename F>
-  void for_each_set(GridGeometry::Range r, F&& f) const {
+  bool find_set(GridGeometry::Range r, F&& stop) const {
     for (int cy = r.y0; cy <= r.y1; ++cy) {
       const uint64_t* row = bits_.data() + static_cast<std::size_t>(cy) * words_;
       for (int cx = r.x0; cx <= r.x1;) {
@@ -78,10 +79,19 @@ class CellBits {
         }
         cx += std::countr_zero(rest);
         if (cx > r.x1) break;
-        f(cy * dim_ + cx);
+        if (stop(cy * dim_ + cx)) return true;
         ++cx;
       }
     }
+    return false;
+  }
+
+  template <typename F>
+  void for_each_set(GridGeometry::Range r, F&& f) const {
+    find_set(r, [&](int cell) {
+      f(cell);
+      return false;
+    });
   }
 
  private:
