@@ -175,8 +175,8 @@ class MpiBackend final : public EvaluationBackend {
     workers_.resize(static_cast<std::size_t>(g_size));
     for (int r = 1; r < g_size; ++r) {
       MPI_Status status;
-      Reader in(receive(r, status));
-      workers_[r].threads = static_cast<int>(in.number());
+      const std::string bytes = receive(r, status);
+      workers_[r].threads = static_cast<int>(Reader(bytes).number());
       total_threads_ += workers_[r].threads;
     }
     total_threads_ += threads_;

@@ -60,6 +60,10 @@ class Mpi : public ::testing::Test {
     ::setenv("FORAGE_QUIET", "1", 1);
     // Containers often forbid the cross-memory attach of OpenMPI's shared-memory transport.
     ::setenv("OMPI_MCA_btl_vader_single_copy_mechanism", "none", 1);
+    // Under AddressSanitizer, leak checking stays on for every other test but not for the
+    // ranks: OpenMPI keeps allocations from MPI_Init until exit, without stacks to suppress.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    ::setenv("ASAN_OPTIONS", (std::string(asan ? asan : "") + ":detect_leaks=0").c_str(), 1);
   }
   void TearDown() override { fs::remove_all(root_); }
 
