@@ -11,6 +11,7 @@ endif()
 
 option(FORAGE_WITH_MPI "Build the MPI evaluation backend when OpenMPI is found" ON)
 option(FORAGE_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+option(FORAGE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; the fuzz preset)" OFF)
 
 # Every dependency is a Debian package (scripts/bootstrap installs them); nothing is fetched.
 find_package(Threads REQUIRED)
@@ -42,3 +43,9 @@ add_subdirectory(algorithms)
 add_subdirectory(experiments)
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(FORAGE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FORAGE_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  add_subdirectory(fuzz)
+endif()

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/limits.hpp"
 #include "common/toml_reader.hpp"
 
 namespace forage {
@@ -44,14 +45,21 @@ namespace {
 void read_distributions(TomlReader& world, WorldConfig& config) {
   for (TomlReader& t : world.tables("distributions")) {
     Distribution d;
-    if (!t.get("name", d.name) || d.name.empty()) t.error("name", "a distribution needs a name");
+    if (!t.get_name("name", d.name)) t.error("name", "a distribution needs a name");
     std::vector<int> sides, counts;
     if (!t.get("cluster_sides", sides, 1, 1000)) t.error("cluster_sides", "missing");
-    if (!t.get("cluster_counts", counts, 0, 10'000'000)) t.error("cluster_counts", "missing");
+    if (!t.get("cluster_counts", counts, 0, kMaxSeeds)) t.error("cluster_counts", "missing");
     if (sides.size() != counts.size() || sides.empty()) {
       t.error("cluster_counts", "must have one entry per cluster side");
     }
-    for (std::size_t i = 0; i < sides.size(); ++i) d.clusters.push_back({sides[i], counts[i]});
+    int64_t seeds = 0;  // summed in 64 bits: sides^2 x counts overflows an int
+    for (std::size_t i = 0; i < sides.size(); ++i) {
+      d.clusters.push_back({sides[i], counts[i]});
+      seeds += int64_t{sides[i]} * sides[i] * counts[i];
+      if (seeds > kMaxSeeds) {
+        t.error("cluster_counts", fmt::format("more than {} seeds in one distribution", kMaxSeeds));
+      }
+    }
     t.finish();
     bool replaced = false;
     for (auto& existing : config.distributions) {
@@ -67,20 +75,20 @@ void read_distributions(TomlReader& world, WorldConfig& config) {
 }  // namespace
 
 void read_world_config(TomlReader& w, WorldConfig& c) {
-  w.get("arena_half_m", c.arena_half_m, 0.5, 1000.0);
+  w.get("arena_half_m", c.arena_half_m, 0.5, kMaxArenaHalfM);
   w.get("nest_radius_m", c.nest_radius_m, 0.01, 100.0);
   w.get("light_height_m", c.light_height_m, 0.0, 100.0);
   w.get("ticks_per_second", c.ticks_per_second, 1, 1000);
-  w.get("duration_s", c.duration_s, 1.0 / 16, 7 * 86400.0);
+  w.get("duration_s", c.duration_s, 1.0 / 16, kMaxDurationS);
   w.get("end_when_all_delivered", c.end_when_all_delivered);
   w.get("robot_radius_m", c.robot_radius_m, 0.005, 1.0);
   w.get("wheel_separation_m", c.wheel_separation_m, 0.01, 2.0);
   w.get("max_wheel_speed_mps", c.max_wheel_speed_mps, 0.001, 10.0);
-  w.get("start_half_m", c.start_half_m, 0.05, 1000.0);
+  w.get("start_half_m", c.start_half_m, 0.05, kMaxArenaHalfM);
   w.get("seed_radius_m", c.seed_radius_m, 0.001, 1.0);
   w.get("pickup_radius_m", c.pickup_radius_m, 0.001, 2.0);
   w.get("cluster_spacing_m", c.cluster_spacing_m, 0.001, 10.0);
-  w.get("seed_bound_m", c.seed_bound_m, 0.1, 1000.0);
+  w.get("seed_bound_m", c.seed_bound_m, 0.1, kMaxArenaHalfM);
   w.get("seed_separation_m", c.seed_separation_m, 0.0, 10.0);
   w.get("nest_clearance_m", c.nest_clearance_m, 0.0, 100.0);
   w.get("placement_attempts", c.placement_attempts, 1, 10'000'000);
@@ -109,9 +117,11 @@ void validate_world_config(const WorldConfig& c, const std::string& source) {
   if (c.max_wheel_speed_mps / c.ticks_per_second > 0.5 * c.robot_radius_m) {
     bad("max_wheel_speed_mps / ticks_per_second must be at most half robot_radius_m");
   }
-  if (c.duration_s * c.ticks_per_second > 1e9) bad("duration_s x ticks_per_second is too large");
+  if (c.duration_s * c.ticks_per_second > kMaxTicks) {
+    bad(fmt::format("duration_s x ticks_per_second must be at most {:g} ticks", kMaxTicks));
+  }
   for (const auto& d : c.distributions) {
-    if (d.seed_count() > 10'000'000) bad("distribution '" + d.name + "' has too many seeds");
+    if (d.seed_count() > kMaxSeeds) bad("distribution '" + d.name + "' has too many seeds");
   }
 }
 

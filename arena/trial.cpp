@@ -105,6 +105,7 @@ std::vector<TrialResult> run_trials(const Algorithm& algorithm, const BatchSetup
   if (n == 0) return {};
   std::size_t per_batch = batch_size > 0 ? static_cast<std::size_t>(batch_size)
                                          : (n + std::max(threads, 1) - 1) / std::max(threads, 1);
+  if (batch_size <= 0) per_batch = std::min(per_batch, kDefaultBatchTrials);
   per_batch = std::max<std::size_t>(per_batch, 1);
   const std::size_t batches = (n + per_batch - 1) / per_batch;
   std::vector<TrialResult> results(n);

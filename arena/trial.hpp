@@ -51,7 +51,9 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
                                    TrialObserver* observer = nullptr);
 
 // Runs the trials on `threads` threads, in lockstep batches of at most `batch_size` trials
-// (0: as few batches as threads). Results come in trial order and do not depend on either.
+// (0: as few batches as threads, but at most kDefaultBatchTrials each, so that memory does not
+// grow with the number of trials). Results come in trial order and do not depend on either.
+inline constexpr std::size_t kDefaultBatchTrials = 64;
 std::vector<TrialResult> run_trials(const Algorithm& algorithm, const BatchSetup& setup,
                                     std::span<const TrialSpec> trials, int threads,
                                     int batch_size = 0);

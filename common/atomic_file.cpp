@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/limits.hpp"
 
 namespace forage {
 namespace {
@@ -78,6 +79,12 @@ std::string read_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     fail("{}: no such file", path.string());
+  }
+  // A huge file (a video passed as --config, say) is refused before it is read into memory.
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes) {
+    fail("{}: too large ({} bytes; files read whole may hold at most {} MiB)", path.string(), size,
+         kMaxFileBytes >> 20);
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("{}: cannot open", path.string());

@@ -1,5 +1,7 @@
 #include "common/toml_reader.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "common/atomic_file.hpp"
@@ -112,6 +114,19 @@ bool TomlReader::get(std::string_view key, std::string& value) {
   auto s = n->value_exact<std::string>();
   if (!s) error(key, "must be a string");
   value = *s;
+  return true;
+}
+
+bool TomlReader::get_name(std::string_view key, std::string& value) {
+  std::string v;
+  if (!get(key, v)) return false;
+  const bool plain = std::all_of(v.begin(), v.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '-' || c == '_' || c == '.';
+  });
+  if (v.empty() || v.size() > 64 || v[0] == '.' || !plain) {
+    error(key, "must be 1 to 64 letters, digits, '-', '_' or '.', not starting with '.'");
+  }
+  value = v;
   return true;
 }
 

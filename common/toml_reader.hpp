@@ -30,6 +30,10 @@ class TomlReader {
   bool get(std::string_view key, uint64_t& value);
   bool get(std::string_view key, bool& value);
   bool get(std::string_view key, std::string& value);
+  // A string that becomes part of a file or folder name (an experiment, a controller, a
+  // distribution): 1-64 letters, digits, '-', '_' or '.', not starting with '.', so that no
+  // configuration can write outside its output folder.
+  bool get_name(std::string_view key, std::string& value);
   // A string that must be one of `choices`.
   bool get_choice(std::string_view key, std::string& value, const std::vector<std::string>& choices);
   bool get(std::string_view key, std::vector<std::string>& value);

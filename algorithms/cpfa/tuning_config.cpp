@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "common/atomic_file.hpp"
+#include "common/limits.hpp"
 #include "common/toml_reader.hpp"
 
 namespace forage {
@@ -18,13 +19,13 @@ long TuningConfig::evaluation_budget() const {
 namespace {
 
 void read_ga(TomlReader& t, GaSettings& ga) {
-  t.get("population", ga.population, 2, 1'000'000);
-  t.get("generations", ga.generations, 1, 1'000'000);
+  t.get("population", ga.population, 2, kMaxPopulation);
+  t.get("generations", ga.generations, 1, kMaxGenerations);
   t.get("tournament", ga.tournament, 1, 1000);
   t.get("crossover_rate", ga.crossover_rate, 0.0, 1.0);
   t.get("mutation_rate", ga.mutation_rate, 0.0, 1.0);
   t.get("mutation_stddev", ga.mutation_stddev, 0.0, 100.0);
-  t.get("elitism", ga.elitism, 0, 1'000'000);
+  t.get("elitism", ga.elitism, 0, kMaxPopulation);
   if (ga.elitism >= ga.population) t.error("elitism", "must be smaller than the population");
   t.finish();
 }
@@ -32,13 +33,13 @@ void read_ga(TomlReader& t, GaSettings& ga) {
 void read_nlopt(TomlReader& t, NloptSettings& n) {
   t.get_choice("algorithm", n.algorithm, nlopt_algorithm_names());
   t.get("evaluations", n.evaluations, 1, 100'000'000);
-  t.get("population", n.population, 0, 1'000'000);
+  t.get("population", n.population, 0, kMaxPopulation);
   t.get("evaluations_per_row", n.evaluations_per_row, 1, 100'000'000);
   t.finish();
 }
 
 void read_evaluation(TomlReader& t, EvaluationSettings& e, const WorldConfig& world) {
-  t.get("robots", e.robots, 1, 10000);
+  t.get("robots", e.robots, 1, kMaxRobots);
   t.get_choice("distribution", e.distribution, world.distribution_names());
   t.get("trials", e.trials, 1, 100'000);
   std::string physics = physics_name(e.physics);

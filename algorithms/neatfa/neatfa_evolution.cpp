@@ -1,6 +1,7 @@
 #include "algorithms/neatfa/neatfa_evolution.hpp"
 
 #include <cstdio>
+#include <limits>
 #include <mutex>
 #include <sstream>
 
@@ -13,6 +14,8 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
+#include "common/json_fields.hpp"
+#include "common/limits.hpp"
 #include "common/progress.hpp"
 #include "common/rng.hpp"
 #include "common/toml_reader.hpp"
@@ -73,8 +76,14 @@ HistoryRow row_from_json(const json& j, const std::string& where) {
   for (const auto& v : j) {
     if (!v.is_number()) fail("{}: history row must be an array of 7 numbers", where);
   }
-  return {j[0].get<int>(), j[1].get<double>(), j[2].get<double>(), j[3].get<int>(),
-          j[4].get<double>(), j[5].get<double>(), j[6].get<int64_t>()};
+  constexpr int64_t kMaxInt = std::numeric_limits<int>::max();
+  return {static_cast<int>(json_field::element(j, 0, where, 0, kMaxInt)),
+          j[1].get<double>(),
+          j[2].get<double>(),
+          static_cast<int>(json_field::element(j, 3, where, 0, kMaxInt)),
+          j[4].get<double>(),
+          j[5].get<double>(),
+          json_field::element(j, 6, where, 0, std::numeric_limits<int64_t>::max())};
 }
 
 // The run's state beyond NEAT's own: what the output folder is rebuilt from.
@@ -130,24 +139,36 @@ std::vector<double> read_timing(const fs::path& path, std::size_t generations) {
 std::pair<neat::Evolution, RunState> load_run(const fs::path& out, const NeatfaEvolutionConfig& c) {
   const fs::path path = out / "checkpoint.json";
   const std::string where = path.string();
-  const json ck = neat::parse_json(read_file(path), where);
-  if (!ck.is_object() || ck.value("format", "") != "forage-neatfa-checkpoint") {
-    fail("{}: not a forage NeatFA checkpoint", where);
+  const json ck = parse_json(read_file(path), where);
+  if (!ck.is_object() || !ck.contains("format") || ck["format"] != "forage-neatfa-checkpoint") {
+    fail("{}: not a forage NeatFA checkpoint (\"format\" must be \"forage-neatfa-checkpoint\")",
+         where);
   }
-  if (neat::json_field::integer(ck, "version", where) != 1) fail("{}: unsupported version", where);
-  if (neat::json_field::string(ck, "config_text", where) != c.text) {
+  json_field::only_keys(ck,
+                        {"format", "version", "config_text", "neat", "history", "champion",
+                         "champion_fitness", "champion_generation"},
+                        where);
+  if (json_field::integer(ck, "version", where) != 1) fail("{}.version: unsupported", where);
+  if (json_field::string(ck, "config_text", where) != c.text) {
     fail("{}: the run was started with a different configuration ({}/config.toml)", where,
          out.string());
   }
   RunState r;
-  const auto& history = neat::json_field::array(ck, "history", where);
+  const auto& history = json_field::array(ck, "history", where);
   for (std::size_t i = 0; i < history.size(); ++i) {
     r.history.push_back(row_from_json(history[i], fmt::format("{}: history[{}]", where, i)));
   }
-  r.champion = neat::genome_from_json(neat::json_field::member(ck, "champion", where), where + ": champion");
-  r.champion_fitness = neat::json_field::number(ck, "champion_fitness", where);
-  r.champion_generation = static_cast<int>(neat::json_field::integer(ck, "champion_generation", where));
-  neat::Evolution evo(neat::checkpoint_from_json(neat::json_field::member(ck, "neat", where), where + ": neat"));
+  r.champion =
+      neat::genome_from_json(json_field::member(ck, "champion", where), where + ": champion");
+  r.champion_fitness = json_field::number(ck, "champion_fitness", where);
+  r.champion_generation = static_cast<int>(
+      json_field::integer(ck, "champion_generation", where, -1, std::numeric_limits<int>::max()));
+  neat::Evolution evo(
+      neat::checkpoint_from_json(json_field::member(ck, "neat", where), where + ": neat"));
+  // The genomes must fit this run's networks: a hand-edited NEAT config would only fail later.
+  if (evo.config().to_json() != c.neat.to_json()) {
+    fail("{}.neat.config: differs from the [neat] table of {}", where, c.source);
+  }
   if (static_cast<int>(r.history.size()) != evo.generation() + 1) {
     fail("{}: history does not match generation {}", where, evo.generation());
   }
@@ -179,8 +200,8 @@ NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, cons
   TomlReader root = TomlReader::from_string(text, source);
   TomlReader e = root.table("evolution");
   e.get("seed", c.seed);
-  e.get("generations", c.generations, 1, 100000);
-  e.get("robots", c.robots, 1, 10000);
+  e.get("generations", c.generations, 1, kMaxGenerations);
+  e.get("robots", c.robots, 1, kMaxRobots);
   e.get("trials", c.trials, 1, 10000);
   e.get("final_trials", c.final_trials, 0, 10000);
   std::string environments = "fresh";
@@ -192,6 +213,12 @@ NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, cons
   e.get("lay_pheromones", c.controller.lay_pheromones);
   e.get("distributions", c.distributions);
   if (c.distributions.empty()) e.error("distributions", "must name at least one distribution");
+  // A genome's trials run as one lockstep batch: every robot of every trial is in memory.
+  const int64_t lanes = int64_t{c.robots} * c.trials * static_cast<int64_t>(c.distributions.size());
+  if (lanes > kMaxBatchRobots) {
+    e.error("trials", fmt::format("robots x trials x distributions must be at most {}, got {}",
+                                  kMaxBatchRobots, lanes));
+  }
   e.finish();
   TomlReader w = root.table("world");
   read_world_config(w, c.world);
@@ -246,9 +273,10 @@ void register_neatfa_jobs() {
       auto config = std::make_shared<const NeatfaEvolutionConfig>(
           read_neatfa_evolution_config(context, "evaluation context"));
       return [config](std::string_view payload) {
-        const json j = neat::parse_json(std::string(payload), "genome payload");
-        const neat::Genome g = neat::genome_from_json(neat::json_field::member(j, "genome", "payload"), "payload");
-        const uint64_t seed = neat::json_field::unsigned_integer(j, "seed", "payload");
+        const json j = parse_json(std::string(payload), "genome payload");
+        const neat::Genome g =
+            neat::genome_from_json(json_field::member(j, "genome", "payload"), "payload");
+        const uint64_t seed = json_field::unsigned_integer(j, "seed", "payload");
         return fmt::format("{:.17g}", neatfa_fitness(*config, g, seed));
       };
     });

@@ -10,6 +10,7 @@
 #include "algorithms/neatfa/neat/tasks/benchmark.hpp"
 #include "algorithms/neatfa/neat/tasks/pole.hpp"
 #include "algorithms/neatfa/neat/tasks/xor.hpp"
+#include "common/limits.hpp"
 #include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "common/toml_reader.hpp"
@@ -31,9 +32,9 @@ struct BenchmarkOptions {
 void add_common_options(CLI::App& cmd, BenchmarkOptions& o) {
   cmd.add_option("--runs", o.runs, "Independent runs")->check(CLI::Range(1, 100000));
   cmd.add_option("--population", o.population, "Population size (default: the paper's 150)")
-      ->check(CLI::Range(1, 10000000));
+      ->check(CLI::Range(1, kMaxPopulation));
   cmd.add_option("--generations", o.generations, "Generations before a run counts as failed")
-      ->check(CLI::Range(1, 1000000));
+      ->check(CLI::Range(1, kMaxGenerations));
   cmd.add_option("--seed", o.seed, "Master seed (run i uses a stream derived from it)");
   cmd.add_option("--threads", o.threads, "Threads (runs are spread over them)")
       ->check(CLI::Range(1, 1024));

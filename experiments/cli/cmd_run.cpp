@@ -9,6 +9,7 @@
 
 #include "arena/trace.hpp"
 #include "common/error.hpp"
+#include "common/limits.hpp"
 #include "common/stats.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/scenario.hpp"
@@ -39,7 +40,9 @@ std::vector<TrialResult> run_traced(const RunOptions& o, const Scenario& sc,
 }
 
 void run(const RunOptions& o) {
-  if (o.trials < 1 || o.trials > 1'000'000) fail("--trials: must be between 1 and 1000000, got {}", o.trials);
+  if (o.trials < 1 || o.trials > kMaxTrials) {
+    fail("--trials: must be between 1 and {}, got {}", kMaxTrials, o.trials);
+  }
   const int threads = thread_count(o.threads);
   if (o.trace_file.empty() && o.trace_every != 1) fail("--trace-every: needs --trace FILE");
   if (!o.trace_file.empty() && o.trials != 1) {

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -11,6 +12,23 @@
 #include "common/error.hpp"
 
 namespace forage::cli {
+namespace {
+
+// A message as one printable line: messages quote parts of the input (a key, a value), and a
+// newline or a terminal escape code in a hostile file must not reach the terminal as such.
+std::string one_line(std::string_view message) {
+  std::string out(message);
+  for (char& c : out) {
+    if (c == '\n' || c == '\r' || c == '\t') {
+      c = ' ';
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      c = '?';
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 int run_command_line(int argc, char** argv) {
   CLI::App app{"forage: a benchmark suite for swarm-robot foraging algorithms (CPFA, DDSA, NeatFA)",
@@ -43,13 +61,13 @@ int run_command_line(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "forage: error: %s\n", e.what());
+    std::fprintf(stderr, "forage: error: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const UserError& e) {
-    std::fprintf(stderr, "forage: error: %s\n", e.what());
+    std::fprintf(stderr, "forage: error: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "forage: internal error: %s\n", e.what());
+    std::fprintf(stderr, "forage: internal error: %s\n", one_line(e.what()).c_str());
     return 1;
   }
   return 0;

@@ -50,8 +50,10 @@ std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& o) {
     }
     s->world.duration_s = o.duration_s;
   }
-  if (!(o.duration_s >= 0) || s->world.duration_s * s->world.ticks_per_second > 1e9) {
-    fail("--duration: too long ({} s)", o.duration_s);
+  if (!(o.duration_s >= 0) || o.duration_s > kMaxDurationS ||
+      s->world.duration_s * s->world.ticks_per_second > kMaxTicks) {
+    fail("--duration: must be at most {:g} s and {:g} ticks, got {} s", kMaxDurationS, kMaxTicks,
+         o.duration_s);
   }
   if (o.robots < 1 || o.robots > kMaxRobots) {
     fail("--robots: must be between 1 and {}, got {}", kMaxRobots, o.robots);

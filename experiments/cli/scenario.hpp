@@ -11,10 +11,9 @@
 #include "arena/config.hpp"
 #include "arena/controller.hpp"
 #include "arena/trial.hpp"
+#include "common/limits.hpp"
 
 namespace forage::cli {
-
-inline constexpr int kMaxRobots = 10000;
 
 struct ScenarioOptions {
   std::string algorithm = "random";

@@ -18,6 +18,8 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
+#include "common/json_fields.hpp"
+#include "common/limits.hpp"
 #include "common/progress.hpp"
 #include "common/rng.hpp"
 #include "common/stats.hpp"
@@ -184,23 +186,36 @@ std::vector<Variant> variants_from(const fs::path& other_out) {
   if (!fs::exists(manifest)) {
     fail("{}: not found: run that experiment first (into {})", manifest.string(), other_out.string());
   }
-  const auto j = nlohmann::json::parse(read_file(manifest), nullptr, false);
-  if (j.is_discarded() || !j.contains("variants") || !j.value("finished", false)) {
-    fail("{}: not a finished experiment's manifest", manifest.string());
+  const std::string where = manifest.string();
+  const auto j = parse_json(read_file(manifest), where);
+  if (!j.is_object() || !j.value("finished", false)) {
+    fail("{}: not a finished experiment's manifest", where);
   }
+  const auto& variants = json_field::array(j, "variants", where);
   std::vector<Variant> out;
-  for (const auto& x : j["variants"]) {
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const auto& x = variants[i];
+    const std::string at = fmt::format("{}: variants[{}]", where, i);
     Variant v;
-    v.id = x.at("id");
-    v.controller = x.at("controller");
-    v.algorithm = x.at("algorithm");
-    v.trained_on = x.at("trained_on");
-    v.trained_robots = x.at("trained_robots");
-    v.train = x.at("train");
-    v.file = x.at("file");
-    const std::string dir = x.at("dir");
+    v.id = json_field::string(x, "id", at);
+    v.controller = json_field::string(x, "controller", at);
+    v.algorithm = json_field::string(x, "algorithm", at);
+    const auto known = algorithm_names();
+    if (std::find(known.begin(), known.end(), v.algorithm) == known.end()) {
+      fail("{}.algorithm: unknown algorithm '{}'", at, v.algorithm);
+    }
+    v.trained_on = json_field::string(x, "trained_on", at);
+    v.trained_robots =
+        static_cast<int>(json_field::integer(x, "trained_robots", at, 0, kMaxRobots));
+    v.train = json_field::string(x, "train", at);
+    v.file = json_field::string(x, "file", at);
+    const std::string dir = json_field::string(x, "dir", at);
     if (!dir.empty()) v.dir = other_out / dir;
-    v.settings = x.at("settings").get<std::map<std::string, std::string>>();
+    const auto& settings = json_field::member(x, "settings", at);
+    if (!settings.is_object()) fail("{}.settings: must be an object", at);
+    for (const auto& [key, value] : settings.items()) {
+      v.settings[key] = json_field::string(settings, key.c_str(), at + ".settings");
+    }
     out.push_back(v);
   }
   return out;
@@ -304,6 +319,7 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
     }
   } else if (exists && !o.force) {
     fail("{}: is not empty and holds no experiment; choose another --out", o.out.string());
+
   } else if (exists) {
     fs::remove_all(o.out);
   }
@@ -316,15 +332,32 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
 ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOptions& o,
                                  EvaluationBackend& backend) {
   const Budget& b = budget_of(spec, o.scale);
-  prepare_folder(spec, o);
-  const auto start = std::chrono::steady_clock::now();
   WorldConfig world = spec.world;
   world.duration_s = b.duration_s;
-
   std::vector<Variant> variants;
   for (const auto& c : spec.controllers) {
     for (auto& v : variants_of(c, o.out / "controllers")) variants.push_back(v);
   }
+  // Everything read from elsewhere is read before anything is written, so that a bad file
+  // leaves the output folder as it was: other experiments' manifests, then every controller
+  // that needs no training here (its genome or parameter file, its settings).
+  std::map<std::string, std::vector<Variant>> imported;
+  for (const auto& e : spec.evaluations) {
+    if (!e.from_experiment.empty() && !imported.contains(e.from_experiment)) {
+      imported[e.from_experiment] = variants_from(o.out.parent_path() / e.from_experiment);
+    }
+  }
+  for (const auto& e : spec.evaluations) {
+    const bool trained_here = e.from_experiment.empty();
+    for (const auto& v : trained_here ? variants : imported.at(e.from_experiment)) {
+      const bool named = std::find(e.controllers.begin(), e.controllers.end(), v.controller) !=
+                         e.controllers.end();
+      if (named && (!trained_here || v.train != "evolve")) algorithm_of(v, e, world);
+    }
+  }
+  prepare_folder(spec, o);
+  const auto start = std::chrono::steady_clock::now();
+
   ordered_json manifest{{"experiment", spec.name},
                         {"description", spec.description},
                         {"source", spec.source},
@@ -370,8 +403,8 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
   // 2. Evaluations, on environments shared by every controller.
   std::vector<Group> groups;
   for (const auto& e : spec.evaluations) {
-    const std::vector<Variant> pool =
-        e.from_experiment.empty() ? variants : variants_from(o.out.parent_path() / e.from_experiment);
+    const std::vector<Variant>& pool =
+        e.from_experiment.empty() ? variants : imported.at(e.from_experiment);
     for (const auto& name : e.controllers) {
       bool found = false;
       for (const auto& v : pool) {

@@ -5,6 +5,7 @@
 #include "algorithms/registry.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
+#include "common/limits.hpp"
 #include "common/toml_reader.hpp"
 
 namespace forage {
@@ -33,14 +34,14 @@ std::map<std::string, std::string> read_settings(TomlReader& parent) {
 
 Budget read_budget(TomlReader& t) {
   Budget b;
-  t.get("neatfa_population", b.neatfa_population, 2, 100000);
-  t.get("neatfa_generations", b.neatfa_generations, 1, 100000);
+  t.get("neatfa_population", b.neatfa_population, 2, kMaxPopulation);
+  t.get("neatfa_generations", b.neatfa_generations, 1, kMaxGenerations);
   t.get("neatfa_trials", b.neatfa_trials, 1, 10000);
-  t.get("cpfa_population", b.cpfa_population, 2, 100000);
-  t.get("cpfa_generations", b.cpfa_generations, 1, 100000);
+  t.get("cpfa_population", b.cpfa_population, 2, kMaxPopulation);
+  t.get("cpfa_generations", b.cpfa_generations, 1, kMaxGenerations);
   t.get("cpfa_trials", b.cpfa_trials, 1, 10000);
-  t.get("eval_trials", b.eval_trials, 1, 100000);
-  t.get("duration_s", b.duration_s, 1.0, 7 * 86400.0);
+  t.get("eval_trials", b.eval_trials, 1, kMaxTrials);
+  t.get("duration_s", b.duration_s, 1.0, kMaxDurationS);
   t.finish();
   return b;
 }
@@ -53,7 +54,7 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
   s.source = source;
   TomlReader root = TomlReader::from_string(text, source);
   TomlReader e = root.table("experiment");
-  if (!e.get("name", s.name) || s.name.empty()) e.error("name", "an experiment needs a name");
+  if (!e.get_name("name", s.name)) e.error("name", "an experiment needs a name");
   e.get("description", s.description);
   e.get("seed", s.seed);
   e.finish();
@@ -69,13 +70,13 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
   const auto algorithms = algorithm_names();
   for (TomlReader& t : root.tables("controller")) {
     ControllerSpec c;
-    if (!t.get("name", c.name) || c.name.empty()) t.error("name", "a controller needs a name");
+    if (!t.get_name("name", c.name)) t.error("name", "a controller needs a name");
     if (!t.get_choice("algorithm", c.algorithm, algorithms)) t.error("algorithm", "missing");
     t.get_choice("train", c.train, {"evolve", "none", "file"});
     t.get("distributions", c.distributions);
     check_distribution_names(t, "distributions", c.distributions, s.world);
     t.get("per_distribution", c.per_distribution);
-    t.get("robots", c.robots, 1, 10000);
+    t.get("robots", c.robots, 1, kMaxRobots);
     t.get_choice("environments", c.environments, {"fresh", "fixed"});
     t.get("file", c.file);
     c.settings = read_settings(t);
@@ -98,13 +99,13 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
   }
   for (TomlReader& t : root.tables("evaluation")) {
     EvaluationSpec v;
-    t.get("label", v.label);
+    t.get_name("label", v.label);
     t.get("controllers", v.controllers);
     t.get("distributions", v.distributions);
     check_distribution_names(t, "distributions", v.distributions, s.world);
-    t.get("robots", v.robots, 1, 10000);
+    t.get("robots", v.robots, 1, kMaxRobots);
     t.get("at_training_size", v.at_training_size);
-    t.get("from_experiment", v.from_experiment);
+    t.get_name("from_experiment", v.from_experiment);
     v.settings = read_settings(t);
     t.finish();
     if (v.controllers.empty() || v.distributions.empty()) {

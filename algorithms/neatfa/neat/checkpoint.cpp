@@ -1,5 +1,6 @@
 #include "algorithms/neatfa/neat/checkpoint.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -25,9 +26,7 @@ nlohmann::json species_to_json(const Species& sp) {
 
 int checked_int(const nlohmann::json& j, const char* key, const std::string& where, int64_t lo,
                 int64_t hi) {
-  const int64_t v = json_field::integer(j, key, where);
-  if (v < lo || v > hi) fail("{}.{}: must be in [{}, {}], got {}", where, key, lo, hi, v);
-  return static_cast<int>(v);
+  return static_cast<int>(json_field::integer(j, key, where, lo, hi));
 }
 
 // The genome fits the config's problem shape.
@@ -95,14 +94,22 @@ EvolutionState checkpoint_from_json(const nlohmann::json& j, const std::string& 
   if (json_field::integer(j, "version", where) != kVersion) {
     fail("{}: unsupported checkpoint version (this build reads version {})", where, kVersion);
   }
+  json_field::only_keys(j,
+                        {"format", "version", "config", "seed", "generation", "evaluations",
+                         "threshold", "next_innovation", "next_node_id", "next_genome_id",
+                         "next_species_id", "rng", "genomes", "fitness", "species"},
+                        where);
   EvolutionState s;
   s.config = Config::from_json(json_field::member(j, "config", where), where);
   s.seed = json_field::unsigned_integer(j, "seed", where);
   s.generation = checked_int(j, "generation", where, 0, std::numeric_limits<int>::max());
-  s.evaluations = json_field::integer(j, "evaluations", where);
+  s.evaluations =
+      json_field::integer(j, "evaluations", where, 0, std::numeric_limits<int64_t>::max());
   s.evaluated = true;
   s.threshold = json_field::number(j, "threshold", where);
-  s.next_innovation = json_field::integer(j, "next_innovation", where);
+  if (s.threshold < 0) fail("{}.threshold: must not be negative, got {}", where, s.threshold);
+  s.next_innovation =
+      json_field::integer(j, "next_innovation", where, 0, std::numeric_limits<int64_t>::max());
   s.next_node_id = checked_int(j, "next_node_id", where, 0, std::numeric_limits<int>::max());
   s.next_genome_id = json_field::unsigned_integer(j, "next_genome_id", where);
   s.next_species_id = json_field::unsigned_integer(j, "next_species_id", where);
@@ -130,7 +137,9 @@ EvolutionState checkpoint_from_json(const nlohmann::json& j, const std::string& 
   const auto& fitness = json_field::array(j, "fitness", where);
   if (fitness.size() != genomes.size()) fail("{}.fitness: must have one entry per genome", where);
   for (std::size_t i = 0; i < fitness.size(); ++i) {
-    if (!fitness[i].is_number()) fail("{}.fitness[{}]: must be a number", where, i);
+    if (!fitness[i].is_number() || !std::isfinite(fitness[i].get<double>())) {
+      fail("{}.fitness[{}]: must be a finite number", where, i);
+    }
     s.fitness.push_back(fitness[i].get<double>());
   }
 
@@ -138,6 +147,9 @@ EvolutionState checkpoint_from_json(const nlohmann::json& j, const std::string& 
   const auto& species = json_field::array(j, "species", where);
   for (std::size_t k = 0; k < species.size(); ++k) {
     const std::string at = fmt::format("{}: species[{}]", where, k);
+    json_field::only_keys(
+        species[k], {"id", "representative", "members", "best_fitness", "stagnant_generations"},
+        at);
     Species sp;
     sp.id = json_field::unsigned_integer(species[k], "id", at);
     sp.representative = genome_from_json(json_field::member(species[k], "representative", at),

@@ -1,9 +1,11 @@
 #include "algorithms/neatfa/neat/config.hpp"
 
+#include <cstdint>
 #include <limits>
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/limits.hpp"
 
 namespace forage::neat {
 namespace {
@@ -52,10 +54,10 @@ const RealKey kRealKeys[] = {
 const IntKey kIntKeys[] = {
     {"inputs", &Config::inputs, 1, 100000},
     {"outputs", &Config::outputs, 1, 100000},
-    {"population_size", &Config::population_size, 1, 10000000},
+    {"population_size", &Config::population_size, 1, kMaxPopulation},
     {"initial_hidden_max", &Config::initial_hidden_max, 0, 100000},
     {"normalize_min_genes", &Config::normalize_min_genes, 0, std::numeric_limits<int>::max()},
-    {"target_species", &Config::target_species, 0, 10000000},
+    {"target_species", &Config::target_species, 0, kMaxPopulation},
     {"champion_copy_above", &Config::champion_copy_above, 0, std::numeric_limits<int>::max()},
     {"stagnation_generations", &Config::stagnation_generations, 1, std::numeric_limits<int>::max()},
     {"add_link_attempts", &Config::add_link_attempts, 1, 100000},
@@ -91,6 +93,15 @@ void read_fields(TomlReader& r, Config& c) {
   }
   read_enum(r, "initial_topology", kTopologyNames, c.initial_topology);
   read_enum(r, "stagnation_mode", kStagnationNames, c.stagnation_mode);
+}
+
+// Config::validate's message, prefixed with the file it was read from.
+void validate_in(const Config& c, const TomlReader& r) {
+  try {
+    c.validate();
+  } catch (const UserError& e) {
+    fail("{}: {}", r.source(), e.what());
+  }
 }
 
 }  // namespace
@@ -138,6 +149,8 @@ Config Config::from_json(const nlohmann::json& j, const std::string& source) {
   for (const auto& [key, v] : j.items()) {
     if (v.is_boolean()) {
       t.insert(key, v.get<bool>());
+    } else if (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(INT64_MAX)) {
+      fail("{}: config.{}: too large", source, key);
     } else if (v.is_number_integer()) {
       t.insert(key, v.get<int64_t>());
     } else if (v.is_number()) {
@@ -152,7 +165,7 @@ Config Config::from_json(const nlohmann::json& j, const std::string& source) {
   Config c;
   read_fields(r, c);
   r.finish();
-  c.validate();
+  validate_in(c, r);
   return c;
 }
 
@@ -167,11 +180,7 @@ Config read_config(TomlReader& r, const Config& base) {
   }
   read_fields(r, c);
   r.finish();
-  try {
-    c.validate();
-  } catch (const UserError& e) {
-    fail("{}: {}", r.source(), e.what());
-  }
+  validate_in(c, r);
   return c;
 }
 

@@ -9,61 +9,6 @@
 #include "common/error.hpp"
 
 namespace forage::neat {
-
-namespace json_field {
-
-const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.is_object()) fail("{}: must be an object", where);
-  auto it = j.find(key);
-  if (it == j.end()) fail("{}: missing \"{}\"", where, key);
-  return *it;
-}
-
-int64_t integer(const nlohmann::json& j, const char* key, const std::string& where) {
-  const auto& v = member(j, key, where);
-  if (!v.is_number_integer()) fail("{}.{}: must be an integer", where, key);
-  if (v.is_number_unsigned() && v.get<uint64_t>() > uint64_t(std::numeric_limits<int64_t>::max())) {
-    fail("{}.{}: too large", where, key);
-  }
-  return v.get<int64_t>();
-}
-
-uint64_t unsigned_integer(const nlohmann::json& j, const char* key, const std::string& where) {
-  const auto& v = member(j, key, where);
-  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0)) {
-    fail("{}.{}: must be a non-negative integer", where, key);
-  }
-  return v.get<uint64_t>();
-}
-
-double number(const nlohmann::json& j, const char* key, const std::string& where) {
-  const auto& v = member(j, key, where);
-  if (!v.is_number()) fail("{}.{}: must be a number", where, key);
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) fail("{}.{}: must be finite", where, key);
-  return d;
-}
-
-bool boolean(const nlohmann::json& j, const char* key, const std::string& where) {
-  const auto& v = member(j, key, where);
-  if (!v.is_boolean()) fail("{}.{}: must be true or false", where, key);
-  return v.get<bool>();
-}
-
-std::string string(const nlohmann::json& j, const char* key, const std::string& where) {
-  const auto& v = member(j, key, where);
-  if (!v.is_string()) fail("{}.{}: must be a string", where, key);
-  return v.get<std::string>();
-}
-
-const nlohmann::json& array(const nlohmann::json& j, const char* key, const std::string& where) {
-  const auto& v = member(j, key, where);
-  if (!v.is_array()) fail("{}.{}: must be an array", where, key);
-  return v;
-}
-
-}  // namespace json_field
-
 namespace {
 
 NodeType node_type_from_name(const std::string& name, const std::string& where) {
@@ -74,22 +19,10 @@ NodeType node_type_from_name(const std::string& name, const std::string& where) 
 }
 
 int node_id(const nlohmann::json& j, const char* key, const std::string& where) {
-  const int64_t v = json_field::integer(j, key, where);
-  if (v < 0 || v > std::numeric_limits<int>::max()) fail("{}.{}: out of range", where, key);
-  return static_cast<int>(v);
+  return static_cast<int>(json_field::integer(j, key, where, 0, std::numeric_limits<int>::max()));
 }
 
 }  // namespace
-
-nlohmann::json parse_json(const std::string& text, const std::string& where) {
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    fail("{}: not valid JSON (byte {}): {}", where, e.byte, e.what());
-  } catch (const nlohmann::json::exception& e) {  // e.g. a number beyond double range
-    fail("{}: unreadable JSON: {}", where, e.what());
-  }
-}
 
 nlohmann::json genome_to_json(const Genome& g) {
   nlohmann::json nodes = nlohmann::json::array();
@@ -107,10 +40,12 @@ nlohmann::json genome_to_json(const Genome& g) {
 
 Genome genome_from_json(const nlohmann::json& j, const std::string& where) {
   Genome g;
+  json_field::only_keys(j, {"id", "nodes", "connections"}, where);
   g.id = json_field::unsigned_integer(j, "id", where);
   const auto& nodes = json_field::array(j, "nodes", where);
   for (std::size_t i = 0; i < nodes.size(); ++i) {
     const std::string at = fmt::format("{}: nodes[{}]", where, i);
+    json_field::only_keys(nodes[i], {"id", "type"}, at);
     g.nodes.push_back({node_id(nodes[i], "id", at),
                        node_type_from_name(json_field::string(nodes[i], "type", at), at)});
   }
@@ -118,6 +53,7 @@ Genome genome_from_json(const nlohmann::json& j, const std::string& where) {
   for (std::size_t i = 0; i < connections.size(); ++i) {
     const auto& c = connections[i];
     const std::string at = fmt::format("{}: connections[{}]", where, i);
+    json_field::only_keys(c, {"innovation", "from", "to", "weight", "enabled"}, at);
     g.connections.push_back({json_field::integer(c, "innovation", at), node_id(c, "from", at),
                              node_id(c, "to", at), json_field::number(c, "weight", at),
                              json_field::boolean(c, "enabled", at)});

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "algorithms/neatfa/neat/genome.hpp"
+#include "common/json_fields.hpp"
 
 namespace forage::neat {
 
@@ -26,19 +27,9 @@ Genome load_genome(const std::filesystem::path& path);
 // width by weight magnitude, red for negative weights.
 std::string genome_to_dot(const Genome& g);
 
-// Checked access to JSON members for the loaders of this library: a missing member or a wrong
-// type is a UserError "<where>.<key>: must be ...".
-namespace json_field {
-const nlohmann::json& member(const nlohmann::json& j, const char* key, const std::string& where);
-int64_t integer(const nlohmann::json& j, const char* key, const std::string& where);
-uint64_t unsigned_integer(const nlohmann::json& j, const char* key, const std::string& where);
-double number(const nlohmann::json& j, const char* key, const std::string& where);
-bool boolean(const nlohmann::json& j, const char* key, const std::string& where);
-std::string string(const nlohmann::json& j, const char* key, const std::string& where);
-const nlohmann::json& array(const nlohmann::json& j, const char* key, const std::string& where);
-}  // namespace json_field
-
-// Parses JSON text; a syntax error is a UserError naming `where` and the byte offset.
-nlohmann::json parse_json(const std::string& text, const std::string& where);
+// The JSON field checks shared with every other loader (common/json_fields.hpp), under the
+// names this library's callers use.
+namespace json_field = ::forage::json_field;
+using ::forage::parse_json;
 
 }  // namespace forage::neat
