@@ -8,4 +8,6 @@ target_link_libraries(forage_neat PUBLIC forage_common Eigen3::Eigen nlohmann_js
   tomlplusplus::tomlplusplus fmt::fmt)
 # GCC 12 reports Eigen's AVX-512 tanh (min/max with a mask) as maybe-uninitialized with
 # -march=native: a false positive inside Eigen, not in our code.
-set_source_files_properties(network.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang has no such warning (the fuzz preset)
+  set_source_files_properties(network.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
