@@ -580,6 +580,7 @@ TEST(HostileInputs, Trace) {
   };
   expect_all_refused(gz_cases, dir / "trace.jsonl.gz", out,
                      "view --port 0 " + (dir / "trace.jsonl.gz").string());
+  fs::remove_all(dir);  // the long-line case left 70 MB
 }
 
 }  // namespace

@@ -95,6 +95,9 @@ TEST(Limits, ScaledDownLargeCasesRunToCompletion) {
 // Trials run in batches of bounded size: 20,000 trials once held all 20,000 worlds at once
 // (about 2 GB); now memory stays that of a few batches.
 TEST(Limits, MemoryDoesNotGrowWithTheNumberOfTrials) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine dominate the peak RSS";
+#endif
   const auto r = run_forage("run -a random -n 2 --duration 1 -k 20000 --threads 1");
   ASSERT_EQ(r.status, 0) << r.err;
   rusage usage{};
