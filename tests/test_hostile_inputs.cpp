@@ -287,6 +287,30 @@ TEST(HostileInputs, ExperimentImportingABrokenManifest) {
                      "experiment " + file.string() + " --scale smoke --out " + out.string());
 }
 
+// A resumed experiment reuses the evaluation files of the interrupted run.
+TEST(HostileInputs, ExperimentResumedWithADamagedEvaluation) {
+  const fs::path dir = scratch("resume");
+  const fs::path out = dir / "out", file = dir / "experiment.toml";
+  write(file, kExperiment);
+  const std::string args =
+      "experiment " + file.string() + " --scale smoke --threads 1 --out " + out.string();
+  ASSERT_EQ(run_forage(args).status, 0);
+  // What an interrupted run leaves: an unfinished manifest (nothing else differs here).
+  auto manifest = nlohmann::ordered_json::parse(slurp(out / "manifest.json"));
+  manifest["finished"] = false;
+  manifest.erase("wall_seconds");
+  write(out / "manifest.json", manifest.dump(2) + "\n");
+  const fs::path csv = out / "evaluations" / "main__walk__random__2.csv";
+  const std::string row = slurp(csv);
+  const std::vector<Case> cases = {
+      {"a row cut short", row.substr(0, row.size() / 2) + "\n", "line 1: not an evaluation row"},
+      {"not a number", replace_first(row, ",0.000000,", ",abc,"), "line 1"},
+      {"a missing row", "", "0 rows, expected 1"},
+      {"binary", kBinary, "line 1"},
+  };
+  expect_all_refused(cases, csv, out, args + " --resume");
+}
+
 const std::string kTuning = R"([tuner]
 kind = "ga"
 seed = 1

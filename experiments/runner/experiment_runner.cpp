@@ -1,7 +1,9 @@
 #include "experiments/runner/experiment_runner.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -257,6 +259,29 @@ std::string evaluate_group(const ExperimentSpec& spec, const Budget& b, const Gr
   return csv;
 }
 
+// An evaluation file a resumed run reuses: `rows` rows of 14 fields, the last three finite
+// numbers (summary_csv reads them), so that a damaged file is an error naming its line rather
+// than an exception deep in the summary.
+void check_evaluation_file(const fs::path& path, int rows) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    bool ok = f.size() == 14;
+    for (std::size_t k = 11; ok && k < 14; ++k) {
+      double v = 0;
+      const auto [end, ec] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), v);
+      ok = ec == std::errc() && end == f[k].data() + f[k].size() && std::isfinite(v);
+    }
+    if (!ok) fail("{}: line {}: not an evaluation row (delete the file to recompute it)", path.string(), n);
+  }
+  if (n != rows) fail("{}: {} rows, expected {} (delete the file to recompute it)", path.string(), n, rows);
+}
+
 std::string summary_csv(const std::string& trials_csv) {
   // Group key: label..robots (columns 1-7); values: percent (11), fitness (12), fitness% (13).
   struct Acc { std::vector<double> percent, fitness, fpercent; };
@@ -428,6 +453,8 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
     const Group& g = groups[i];
     if (!fs::exists(g.file)) {
       write_file_atomically(g.file, evaluate_group(spec, b, g, world, backend.threads()));
+    } else {
+      check_evaluation_file(g.file, b.eval_trials);
     }
     progress.update(static_cast<long>(i + 1), g.variant.id);
     if (stop_requested() && i + 1 < groups.size()) return interrupted();
