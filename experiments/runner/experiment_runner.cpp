@@ -277,9 +277,14 @@ void check_evaluation_file(const fs::path& path, int rows) {
       const auto [end, ec] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), v);
       ok = ec == std::errc() && end == f[k].data() + f[k].size() && std::isfinite(v);
     }
-    if (!ok) fail("{}: line {}: not an evaluation row (delete the file to recompute it)", path.string(), n);
+    if (!ok) {
+      fail("{}: line {}: not an evaluation row (delete the file to recompute it)", path.string(),
+           n);
+    }
   }
-  if (n != rows) fail("{}: {} rows, expected {} (delete the file to recompute it)", path.string(), n, rows);
+  if (n != rows) {
+    fail("{}: {} rows, expected {} (delete the file to recompute it)", path.string(), n, rows);
+  }
 }
 
 std::string summary_csv(const std::string& trials_csv) {
