@@ -1,6 +1,5 @@
 #include "algorithms/neatfa/neat/checkpoint.hpp"
 
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -137,9 +136,7 @@ EvolutionState checkpoint_from_json(const nlohmann::json& j, const std::string& 
   const auto& fitness = json_field::array(j, "fitness", where);
   if (fitness.size() != genomes.size()) fail("{}.fitness: must have one entry per genome", where);
   for (std::size_t i = 0; i < fitness.size(); ++i) {
-    if (!fitness[i].is_number() || !std::isfinite(fitness[i].get<double>())) {
-      fail("{}.fitness[{}]: must be a finite number", where, i);
-    }
+    if (!fitness[i].is_number()) fail("{}.fitness[{}]: must be a number", where, i);
     s.fitness.push_back(fitness[i].get<double>());
   }
 
