@@ -52,7 +52,7 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
 
 // Runs the trials on `threads` threads, in lockstep batches of at most `batch_size` trials
 // (0: as few batches as threads, but at most kDefaultBatchTrials each, so that memory does not
-// grow with the number of trials: a world costs up to ~55 MB in a 1 km arena, where its grids
+// grow with the number of trials: a world costs up to ~70 MB in a 1 km arena, where its grids
 // reach their caps). Results come in trial order and do not depend on either.
 inline constexpr std::size_t kDefaultBatchTrials = 16;
 std::vector<TrialResult> run_trials(const Algorithm& algorithm, const BatchSetup& setup,
