@@ -1,5 +1,6 @@
 add_library(forage_common
   atomic_file.cpp
+  json_fields.cpp
   evaluation.cpp
   interrupt.cpp
   line_file.cpp
@@ -11,7 +12,7 @@ add_library(forage_common
 )
 target_include_directories(forage_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forage_common PUBLIC fmt::fmt tomlplusplus::tomlplusplus Threads::Threads
-  ZLIB::ZLIB)
+  ZLIB::ZLIB nlohmann_json::nlohmann_json)
 # The MPI backend when OpenMPI was found (FORAGE_WITH_MPI), else entry points that refuse mpirun.
 if(MPI_CXX_FOUND)
   target_sources(forage_common PRIVATE mpi_backend.cpp)

@@ -1,7 +1,9 @@
 #include "experiments/runner/experiment_runner.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -18,6 +20,8 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
+#include "common/json_fields.hpp"
+#include "common/limits.hpp"
 #include "common/progress.hpp"
 #include "common/rng.hpp"
 #include "common/stats.hpp"
@@ -185,23 +189,36 @@ std::vector<Variant> variants_from(const fs::path& other_out) {
   if (!fs::exists(manifest)) {
     fail("{}: not found: run that experiment first (into {})", manifest.string(), other_out.string());
   }
-  const auto j = nlohmann::json::parse(read_file(manifest), nullptr, false);
-  if (j.is_discarded() || !j.contains("variants") || !j.value("finished", false)) {
-    fail("{}: not a finished experiment's manifest", manifest.string());
+  const std::string where = manifest.string();
+  const auto j = parse_json(read_file(manifest), where);
+  if (!j.is_object() || !j.value("finished", false)) {
+    fail("{}: not a finished experiment's manifest", where);
   }
+  const auto& variants = json_field::array(j, "variants", where);
   std::vector<Variant> out;
-  for (const auto& x : j["variants"]) {
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const auto& x = variants[i];
+    const std::string at = fmt::format("{}: variants[{}]", where, i);
     Variant v;
-    v.id = x.at("id");
-    v.controller = x.at("controller");
-    v.algorithm = x.at("algorithm");
-    v.trained_on = x.at("trained_on");
-    v.trained_robots = x.at("trained_robots");
-    v.train = x.at("train");
-    v.file = x.at("file");
-    const std::string dir = x.at("dir");
+    v.id = json_field::string(x, "id", at);
+    v.controller = json_field::string(x, "controller", at);
+    v.algorithm = json_field::string(x, "algorithm", at);
+    const auto known = algorithm_names();
+    if (std::find(known.begin(), known.end(), v.algorithm) == known.end()) {
+      fail("{}.algorithm: unknown algorithm '{}'", at, v.algorithm);
+    }
+    v.trained_on = json_field::string(x, "trained_on", at);
+    v.trained_robots =
+        static_cast<int>(json_field::integer(x, "trained_robots", at, 0, kMaxRobots));
+    v.train = json_field::string(x, "train", at);
+    v.file = json_field::string(x, "file", at);
+    const std::string dir = json_field::string(x, "dir", at);
     if (!dir.empty()) v.dir = other_out / dir;
-    v.settings = x.at("settings").get<std::map<std::string, std::string>>();
+    const auto& settings = json_field::member(x, "settings", at);
+    if (!settings.is_object()) fail("{}.settings: must be an object", at);
+    for (const auto& [key, value] : settings.items()) {
+      v.settings[key] = json_field::string(settings, key.c_str(), at + ".settings");
+    }
     out.push_back(v);
   }
   return out;
@@ -242,6 +259,34 @@ std::string group_csv(const ExperimentSpec& spec, const Group& g, std::span<cons
                        r.fitness_percent);
   }
   return csv;
+}
+
+// An evaluation file a resumed run reuses: `rows` rows of 14 fields, the last three finite
+// numbers (summary_csv reads them), so that a damaged file is an error naming its line rather
+// than an exception deep in the summary.
+void check_evaluation_file(const fs::path& path, int rows) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    bool ok = f.size() == 14;
+    for (std::size_t k = 11; ok && k < 14; ++k) {
+      double v = 0;
+      const auto [end, ec] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), v);
+      ok = ec == std::errc() && end == f[k].data() + f[k].size() && std::isfinite(v);
+    }
+    if (!ok) {
+      fail("{}: line {}: not an evaluation row (delete the file to recompute it)", path.string(),
+           n);
+    }
+  }
+  if (n != rows) {
+    fail("{}: {} rows, expected {} (delete the file to recompute it)", path.string(), n, rows);
+  }
 }
 
 std::string summary_csv(const std::string& trials_csv) {
@@ -306,6 +351,7 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
     }
   } else if (exists && !o.force) {
     fail("{}: is not empty and holds no experiment; choose another --out", o.out.string());
+
   } else if (exists) {
     fs::remove_all(o.out);
   }
@@ -324,15 +370,36 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
                                  EvaluationBackend& backend) {
   register_job_kinds();
   const Budget& b = budget_of(spec, o.scale);
-  prepare_folder(spec, o);
-  const auto start = std::chrono::steady_clock::now();
   WorldConfig world = spec.world;
   world.duration_s = b.duration_s;
-
   std::vector<Variant> variants;
   for (const auto& c : spec.controllers) {
     for (auto& v : variants_of(c, o.out / "controllers")) variants.push_back(v);
   }
+  // Everything read from elsewhere is read before anything is written, so that a bad file
+  // leaves the output folder as it was: other experiments' manifests, then every controller
+  // that needs no training here (its genome or parameter file, its settings).
+  std::map<std::string, std::vector<Variant>> imported;
+  for (const auto& e : spec.evaluations) {
+    if (!e.from_experiment.empty() && !imported.contains(e.from_experiment)) {
+      imported[e.from_experiment] = variants_from(o.out.parent_path() / e.from_experiment);
+    }
+  }
+  for (const auto& e : spec.evaluations) {
+    const bool trained_here = e.from_experiment.empty();
+    for (const auto& v : trained_here ? variants : imported.at(e.from_experiment)) {
+      const bool named = std::find(e.controllers.begin(), e.controllers.end(), v.controller) !=
+                         e.controllers.end();
+      if (named && (!trained_here || v.train != "evolve")) {
+        Settings settings;
+        for (const auto& [k, val] : settings_of(v, e)) settings.set(k, val);
+        make_algorithm(v.algorithm, settings, world);
+      }
+    }
+  }
+  prepare_folder(spec, o);
+  const auto start = std::chrono::steady_clock::now();
+
   ordered_json manifest{{"experiment", spec.name},
                         {"description", spec.description},
                         {"source", spec.source},
@@ -378,8 +445,8 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
   // 2. Evaluations, on environments shared by every controller.
   std::vector<Group> groups;
   for (const auto& e : spec.evaluations) {
-    const std::vector<Variant> pool =
-        e.from_experiment.empty() ? variants : variants_from(o.out.parent_path() / e.from_experiment);
+    const std::vector<Variant>& pool =
+        e.from_experiment.empty() ? variants : imported.at(e.from_experiment);
     for (const auto& name : e.controllers) {
       bool found = false;
       for (const auto& v : pool) {
@@ -407,7 +474,10 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
     std::vector<const Group*> wave;
     std::vector<std::string> payloads;
     for (; i < groups.size() && payloads.size() < wave_trials; ++i) {
-      if (fs::exists(groups[i].file)) continue;
+      if (fs::exists(groups[i].file)) {
+        check_evaluation_file(groups[i].file, b.eval_trials);
+        continue;
+      }
       wave.push_back(&groups[i]);
       for (auto& p : trial_payloads(spec, b, groups[i])) payloads.push_back(std::move(p));
     }
