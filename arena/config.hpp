@@ -61,6 +61,8 @@ struct WorldConfig {
   std::vector<Distribution> distributions = standard_distributions();
 
   double dt_s() const { return 1.0 / ticks_per_second; }
+  // Centre distance within which the range sensors see another robot.
+  double range_sight_m() const { return 2 * robot_radius_m + range_reach_m; }
   int64_t max_ticks() const;
   // The named distribution; an unknown name is a UserError listing the known ones.
   const Distribution& distribution(const std::string& name) const;

@@ -73,7 +73,7 @@ void World::sense_range(int i, RobotObservation& o) const {
   // Robots: classify by the bearing of their centre without trigonometry, in the robot's frame
   // (ahead, to the left); the nearest one's bearing is computed once at the end.
   const Vec2 dir = pose.facing;
-  const double seen = 2 * r + reach;
+  const double seen = c.range_sight_m();
   Vec2 nearest_robot_rel{0.0, 0.0};
   double nearest_robot_gap = std::numeric_limits<double>::infinity();
   for (const int j : near_.of(static_cast<std::size_t>(i))) {

@@ -49,11 +49,10 @@ World::World(const WorldSetup& s)
       // Cells twice the widest query (range sensing, or contacts one step apart), so that a
       // look-up visits at most 2 x 2 cells.
       neighbours_(s.config->arena_half_m,
-                  2 * std::max(2 * s.config->robot_radius_m + s.config->range_reach_m,
+                  2 * std::max(s.config->range_sight_m(),
                                2 * s.config->robot_radius_m +
                                    2 * s.config->max_wheel_speed_mps * s.config->dt_s())),
-      near_half_m_(std::max(2 * s.config->robot_radius_m + s.config->range_reach_m,
-                            contact_reach_m(*s.config))) {
+      near_half_m_(std::max(s.config->range_sight_m(), contact_reach_m(*s.config))) {
   if (s.seeds) {
     seeds_ = *s.seeds;
   } else {

@@ -34,7 +34,8 @@ class EvaluationBackend {
   // results[i] = runner(payloads[i]); the order of evaluation is the backend's business.
   virtual std::vector<std::string> run(const Job& job, std::span<const std::string> payloads) = 0;
   virtual std::string describe() const = 0;
-  // Threads this process uses per job (callers may size batches by it).
+  // Payloads evaluated at once: this process's threads, or every rank's under MPI (callers
+  // may size batches by it).
   virtual int threads() const = 0;
 };
 

@@ -14,6 +14,21 @@
 
 namespace forage::testing {
 
+// A NeatFA evolution of a second or so: the smoke run of the evolution and MPI tests.
+inline const char* kSmokeNeatfaEvolution = R"([evolution]
+seed = 11
+generations = 5
+robots = 4
+distributions = ["random"]
+trials = 2
+environments = "fixed"
+final_trials = 2
+[neat]
+population_size = 16
+[world]
+duration_s = 90
+)";
+
 // A world with hand-placed seeds and robots.
 inline std::unique_ptr<World> scripted_world(const WorldConfig& config, std::vector<Vec2> seeds,
                                              std::vector<RobotPose> poses,

@@ -22,19 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using forage::testing::run_forage;
 
-const char* kNeatfa = R"([evolution]
-seed = 11
-generations = 4
-robots = 4
-distributions = ["random"]
-trials = 2
-environments = "fixed"
-final_trials = 2
-[neat]
-population_size = 16
-[world]
-duration_s = 90
-)";
+const char* kNeatfa = forage::testing::kSmokeNeatfaEvolution;
 
 // Long enough (a few seconds) to be killed while it runs.
 const char* kLongNeatfa = R"([evolution]

@@ -6,24 +6,13 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
+#include "test_helpers.hpp"
 
 namespace forage {
 namespace {
 namespace fs = std::filesystem;
 
-const char* kSmoke = R"([evolution]
-seed = 11
-generations = 5
-robots = 4
-distributions = ["random"]
-trials = 2
-environments = "fixed"
-final_trials = 2
-[neat]
-population_size = 16
-[world]
-duration_s = 90
-)";
+const char* kSmoke = forage::testing::kSmokeNeatfaEvolution;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::path(::testing::TempDir()) / ("neatfa_" + name);

@@ -36,10 +36,7 @@ void print_table(const std::filesystem::path& summary) {
   std::printf("%-13s %-26s %-15s %6s %10s %8s\n", "label", "controller", "distribution", "robots",
               "percent", "sd");
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    const std::vector<std::string> f = split_csv_row(line);
     if (f.size() < 11) continue;
     std::printf("%-13s %-26s %-15s %6s %9.2f%% %8.2f\n", f[1].c_str(), f[3].c_str(), f[6].c_str(),
                 f[7].c_str(), std::stod(f[9]), std::stod(f[10]));

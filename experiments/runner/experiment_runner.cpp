@@ -270,9 +270,7 @@ void check_evaluation_file(const fs::path& path, int rows) {
   int n = 0;
   while (std::getline(in, line)) {
     ++n;
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    const std::vector<std::string> f = split_csv_row(line);
     bool ok = f.size() == 14;
     for (std::size_t k = 11; ok && k < 14; ++k) {
       double v = 0;
@@ -298,10 +296,7 @@ std::string summary_csv(const std::string& trials_csv) {
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) f.push_back(cell);
+    const std::vector<std::string> f = split_csv_row(line);
     if (f.size() != 14) continue;
     const std::string key = join({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]}, ",");
     if (!groups.contains(key)) order.push_back(key);
@@ -351,7 +346,6 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
     }
   } else if (exists && !o.force) {
     fail("{}: is not empty and holds no experiment; choose another --out", o.out.string());
-
   } else if (exists) {
     fs::remove_all(o.out);
   }
@@ -360,6 +354,13 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
 }
 
 }  // namespace
+
+std::vector<std::string> split_csv_row(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) fields.push_back(cell);
+  return fields;
+}
 
 void register_job_kinds() {
   register_algorithm_jobs();
@@ -391,9 +392,7 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
       const bool named = std::find(e.controllers.begin(), e.controllers.end(), v.controller) !=
                          e.controllers.end();
       if (named && (!trained_here || v.train != "evolve")) {
-        Settings settings;
-        for (const auto& [k, val] : settings_of(v, e)) settings.set(k, val);
-        make_algorithm(v.algorithm, settings, world);
+        requested_algorithm(v.algorithm, settings_of(v, e), world);
       }
     }
   }

@@ -12,6 +12,7 @@
 // generation in progress; a finished folder is never overwritten without --force.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/evaluation.hpp"
 #include "experiments/runner/experiment_spec.hpp"
@@ -26,6 +27,9 @@ struct ExperimentOptions {
 };
 
 enum class ExperimentOutcome { finished, interrupted };
+
+// The fields of one row of the tidy CSVs (they hold no quoted fields).
+std::vector<std::string> split_csv_row(const std::string& line);
 
 // Registers every job kind a forage process can be asked to evaluate (the algorithms' trainers
 // and the experiment trials): what an MPI worker rank must know before it serves.

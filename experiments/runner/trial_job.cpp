@@ -26,9 +26,9 @@ struct ExperimentWorld {
 
   std::string run(std::string_view payload) const {
     const json j = json::parse(payload);
-    Settings settings;
-    for (const auto& [k, v] : j.at("settings").items()) settings.set(k, v.get<std::string>());
-    const auto algorithm = make_algorithm(j.at("algorithm").get<std::string>(), settings, world);
+    const auto algorithm =
+        requested_algorithm(j.at("algorithm").get<std::string>(),
+                            j.at("settings").get<std::map<std::string, std::string>>(), world);
     const BatchSetup setup{&world, j.at("robots").get<int>(), PhysicsKind::kinematic, 0};
     const TrialSpec trial{j.at("seed").get<uint64_t>(),
                           &world.distribution(j.at("distribution").get<std::string>())};
@@ -37,6 +37,14 @@ struct ExperimentWorld {
 };
 
 }  // namespace
+
+std::shared_ptr<const Algorithm> requested_algorithm(const std::string& algorithm,
+                                                     const std::map<std::string, std::string>& settings,
+                                                     const WorldConfig& world) {
+  Settings s;
+  for (const auto& [k, v] : settings) s.set(k, v);
+  return make_algorithm(algorithm, s, world);
+}
 
 void register_experiment_trial_job() {
   register_job_kind(kExperimentTrialJob, [](const std::string& context) -> JobRunner {

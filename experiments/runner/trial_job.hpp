@@ -5,9 +5,11 @@
 // its settings, the distribution, the swarm size and the trial seed.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 
+#include "arena/controller.hpp"
 #include "arena/trial.hpp"
 #include "common/evaluation.hpp"
 #include "experiments/runner/experiment_spec.hpp"
@@ -23,6 +25,11 @@ struct TrialRequest {
   int robots = 0;
   uint64_t seed = 0;
 };
+
+// The algorithm a request names, built from its settings (a bad one is a UserError).
+std::shared_ptr<const Algorithm> requested_algorithm(const std::string& algorithm,
+                                                     const std::map<std::string, std::string>& settings,
+                                                     const WorldConfig& world);
 
 void register_experiment_trial_job();
 Job experiment_trial_job(const ExperimentSpec& spec, const std::string& scale);
