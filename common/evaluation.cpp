@@ -27,14 +27,10 @@ class ThreadBackend final : public EvaluationBackend {
   explicit ThreadBackend(int threads) : threads_(threads < 1 ? 1 : threads) {}
 
   std::vector<std::string> run(const Job& job, std::span<const std::string> payloads) override {
-    // The runner is rebuilt only when the job changes (a new experiment stage).
-    if (job.kind != kind_ || job.context != context_) {
-      runner_ = make_job_runner(job);
-      kind_ = job.kind;
-      context_ = job.context;
-    }
+    cache_.use(job);
+    const JobRunner& runner = cache_.runner();
     std::vector<std::string> results(payloads.size());
-    parallel_for(payloads.size(), threads_, [&](std::size_t i) { results[i] = runner_(payloads[i]); });
+    parallel_for(payloads.size(), threads_, [&](std::size_t i) { results[i] = runner(payloads[i]); });
     return results;
   }
 
@@ -45,8 +41,7 @@ class ThreadBackend final : public EvaluationBackend {
 
  private:
   int threads_;
-  std::string kind_, context_;
-  JobRunner runner_;
+  JobRunnerCache cache_;
 };
 
 }  // namespace
@@ -65,6 +60,14 @@ JobRunner make_job_runner(const Job& job) {
     factory = it->second;
   }
   return factory(job.context);
+}
+
+bool JobRunnerCache::use(const Job& job) {
+  if (runner_ && job.kind == kind_ && job.context == context_) return false;
+  runner_ = make_job_runner(job);
+  kind_ = job.kind;
+  context_ = job.context;
+  return true;
 }
 
 std::unique_ptr<EvaluationBackend> make_thread_backend(int threads) {

@@ -28,6 +28,19 @@ using JobRunnerFactory = std::function<JobRunner(const std::string& context)>;
 void register_job_kind(const std::string& kind, JobRunnerFactory factory);
 JobRunner make_job_runner(const Job& job);
 
+// What a backend keeps between calls: the runner of the last job, rebuilt only when the job
+// changes (a new experiment stage).
+class JobRunnerCache {
+ public:
+  // Makes `job` current; returns whether it differs from the previous one.
+  bool use(const Job& job);
+  const JobRunner& runner() const { return runner_; }
+
+ private:
+  std::string kind_, context_;
+  JobRunner runner_;
+};
+
 class EvaluationBackend {
  public:
   virtual ~EvaluationBackend() = default;

@@ -132,7 +132,6 @@ void serve() {
       send(0, kHello, out.bytes());
       continue;
     }
-    Writer out;
     try {
       if (status.MPI_TAG == kJob) {
         Job job;
@@ -146,6 +145,7 @@ void serve() {
       for (auto& p : payloads) p = in.text();
       std::vector<std::string> results(count);
       parallel_for(count, threads, [&](std::size_t i) { results[i] = runner(payloads[i]); });
+      Writer out;
       out.put(first);
       out.put(count);
       for (const auto& r : results) out.put(r);
@@ -185,12 +185,7 @@ class MpiBackend final : public EvaluationBackend {
   std::vector<std::string> run(const Job& job, std::span<const std::string> payloads) override {
     // After a failure, answers to the abandoned round may still arrive: refuse to go on.
     if (broken_) throw std::logic_error("mpi backend used after a failed evaluation");
-    if (job.kind != kind_ || job.context != context_) {
-      runner_ = make_job_runner(job);
-      kind_ = job.kind;
-      context_ = job.context;
-      ++job_serial_;
-    }
+    if (cache_.use(job)) ++job_serial_;
     Round round;
     round.payloads = payloads;
     round.results.resize(payloads.size());
@@ -248,7 +243,7 @@ class MpiBackend final : public EvaluationBackend {
       const auto [i, end] = round.claim(1);
       if (i == end) return;
       try {
-        round.results[i] = runner_(round.payloads[i]);
+        round.results[i] = cache_.runner()(round.payloads[i]);
       } catch (...) {
         std::lock_guard lock(round.mutex);
         if (!round.local_error) round.local_error = std::current_exception();
@@ -331,9 +326,8 @@ class MpiBackend final : public EvaluationBackend {
   int threads_;
   int total_threads_ = 0;
   std::vector<Worker> workers_;
-  std::string kind_, context_;
-  long job_serial_ = 0;
-  JobRunner runner_;
+  JobRunnerCache cache_;
+  long job_serial_ = 0;  // counts the jobs: a worker is sent a job it has not built yet
   bool broken_ = false;
 };
 
