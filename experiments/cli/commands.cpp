@@ -28,6 +28,12 @@ std::string one_line(std::string_view message) {
   return out;
 }
 
+// Prints "forage: KIND: MESSAGE" on stderr as one line; returns the exit status to give.
+int report(const char* kind, std::string_view message, int status) {
+  std::fprintf(stderr, "forage: %s: %s\n", kind, one_line(message).c_str());
+  return status;
+}
+
 }  // namespace
 
 int run_command_line(int argc, char** argv) {
@@ -48,9 +54,9 @@ int run_command_line(int argc, char** argv) {
   for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   if (argc > 1 && argv[1][0] != '-' &&
       std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-    std::fprintf(stderr, "forage: error: unknown command '%s' (expected one of: %s)\n", argv[1],
-                 fmt::format("{}", fmt::join(names, ", ")).c_str());
-    return 2;
+    return report("error", fmt::format("unknown command '{}' (expected one of: {})", argv[1],
+                                       fmt::join(names, ", ")),
+                  2);
   }
   try {
     app.parse(argc, argv);
@@ -61,14 +67,11 @@ int run_command_line(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "forage: error: %s\n", one_line(e.what()).c_str());
-    return 2;
+    return report("error", e.what(), 2);
   } catch (const UserError& e) {
-    std::fprintf(stderr, "forage: error: %s\n", one_line(e.what()).c_str());
-    return 2;
+    return report("error", e.what(), 2);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "forage: internal error: %s\n", one_line(e.what()).c_str());
-    return 1;
+    return report("internal error", e.what(), 1);
   }
   return 0;
 }
