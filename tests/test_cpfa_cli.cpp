@@ -3,15 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "common/atomic_file.hpp"
+#include "test_helpers.hpp"
 
 namespace forage {
 namespace {
@@ -24,13 +21,8 @@ struct Outcome {
 };
 
 Outcome forage(const std::string& args) {
-  const std::string cmd = std::string(FORAGE_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  const auto r = testing::run_forage(args);
+  return {r.status, r.out + r.err};
 }
 
 fs::path fresh_dir(const std::string& name) {
