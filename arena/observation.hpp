@@ -18,7 +18,10 @@ enum SensorGroup : unsigned {
   kSenseHolding = 1u << 3,    // input 13
   kSenseSeedHere = 1u << 4,   // input 14
   kSensePheromone = 1u << 5,  // input 15
-  kSenseAll = (1u << 6) - 1,
+  kSenseAll = (1u << 6) - 1,  // the six NeatFA input groups
+  // The nearest obstacle alone (obstacle_gap_m, obstacle_direction), without the four sector
+  // readings: all that obstacle avoidance needs. kSenseRange includes it.
+  kSenseObstacle = 1u << 6,
 };
 
 // Indices of the 16 NeatFA inputs, in the paper's order.
@@ -51,7 +54,7 @@ struct RobotObservation {
   bool holding = false;
   bool picked_up = false;  // a seed was picked up during the previous tick
   bool delivered = false;  // a seed was delivered during the previous tick
-  // The nearest robot or wall within range reach (kSenseRange): gap from this robot's body to
+  // The nearest robot or wall within range reach (kSenseRange or kSenseObstacle): gap from this robot's body to
   // the obstacle's surface, and its direction in the robot's frame (x ahead, y to the left; not
   // normalised), from which the bearing follows (left positive).
   double obstacle_gap_m = std::numeric_limits<double>::infinity();

@@ -47,15 +47,21 @@ double PheromoneField::weight(std::size_t k, int64_t tick) const {
   return std::exp(-decay_per_tick_ * static_cast<double>(tick - birth_tick(k)));
 }
 
-bool PheromoneField::any_within(Vec2 p, double radius) const {
+bool PheromoneField::any_within(Vec2 p, double radius, int64_t* hint) const {
   if (size() == 0) return false;
   const double r2 = radius * radius;
   const int64_t oldest_live = base_serial_ + static_cast<int64_t>(first_live_);
+  auto near = [&](int64_t s) {
+    return distance2(markers_[static_cast<std::size_t>(s - base_serial_)].position, p) <= r2;
+  };
+  if (hint && *hint >= oldest_live && near(*hint)) return true;
   return live_cells_.find_set(grid_.cells_near(p, radius), [&](int cell) {
     for (int64_t s = newest_in_cell_[cell]; s >= oldest_live;) {
-      const Marker& m = markers_[static_cast<std::size_t>(s - base_serial_)];
-      if (distance2(m.position, p) <= r2) return true;
-      s = m.older_in_cell;
+      if (near(s)) {
+        if (hint) *hint = s;
+        return true;
+      }
+      s = markers_[static_cast<std::size_t>(s - base_serial_)].older_in_cell;
     }
     return false;
   });

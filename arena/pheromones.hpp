@@ -20,7 +20,11 @@ class PheromoneField {
   void lay(Vec2 position, int64_t tick);
   // Drops the markers whose weight at `tick` is at most the minimum weight.
   void expire(int64_t tick);
-  bool any_within(Vec2 p, double radius) const;
+  // Whether a live marker lies within `radius` of p. `hint`, if given, holds the serial of a
+  // marker a similar query found before (or -1), tried first: a robot near a marker one tick is
+  // usually still near it the next. It is set to the marker found, if any. The answer is the
+  // same with or without it.
+  bool any_within(Vec2 p, double radius, int64_t* hint = nullptr) const;
 
   // The live markers, oldest first: index k in [0, size()).
   std::size_t size() const { return markers_.size() - first_live_; }

@@ -1,6 +1,7 @@
 #pragma once
 // Physics engines behind one interface. The world hands an engine every robot's wheel speeds
 // once per tick; the engine moves the robots, keeping them apart and inside the walls.
+#include <cmath>
 #include <memory>
 #include <span>
 #include <string>
@@ -33,9 +34,60 @@ enum class PhysicsKind { kinematic, box2d };
 PhysicsKind parse_physics(const std::string& name);
 const char* physics_name(PhysicsKind kind);
 
+namespace detail {
+// cos and sin of the last turns: controllers turn in place at one or two fixed speeds tick after
+// tick, so most calls repeat an angle. A pure memo: the values are exactly std::cos/std::sin's.
+struct TurnMemo {
+  double turn[2] = {0.0, 0.0};
+  double cos[2] = {1.0, 1.0};
+  double sin[2] = {0.0, 0.0};
+  int next = 0;
+
+  void cos_sin(double t, double& c, double& s) {
+    for (int k = 0; k < 2; ++k) {
+      if (turn[k] == t) {
+        c = cos[k];
+        s = sin[k];
+        return;
+      }
+    }
+    c = std::cos(t);
+    s = std::sin(t);
+    turn[next] = t;
+    cos[next] = c;
+    sin[next] = s;
+    next ^= 1;
+  }
+};
+
+}  // namespace detail
+
 // Exact differential-drive motion: constant wheel speeds for `dt_s` trace a circular arc (a
-// straight line when the speeds are equal).
-RobotPose drive(RobotPose pose, WheelSpeeds wheels, double wheel_separation_m, double dt_s);
+// straight line when the speeds are equal). Inline: the engines call it per robot per tick.
+inline RobotPose drive(RobotPose pose, WheelSpeeds wheels, double wheel_separation_m, double dt_s) {
+  const double v = 0.5 * (wheels.left_mps + wheels.right_mps);
+  const double omega = (wheels.right_mps - wheels.left_mps) / wheel_separation_m;
+  const double turn = omega * dt_s;
+  if (std::abs(turn) < 1e-9) {
+    pose.position = pose.position + (v * dt_s) * pose.facing;
+    pose.heading_rad = wrap_angle(pose.heading_rad + turn);
+    return pose;
+  }
+  // Rotate the facing vector by the turn; the arc's chord follows from the two facings.
+  const Vec2 f = pose.facing;
+  static thread_local detail::TurnMemo memo;
+  double c, s;
+  memo.cos_sin(turn, c, s);
+  const Vec2 g{f.x * c - f.y * s, f.x * s + f.y * c};
+  if (v != 0.0) {
+    const double radius = v / omega;
+    pose.position.x += radius * (g.y - f.y);
+    pose.position.y -= radius * (g.x - f.x);
+  }
+  pose.heading_rad = wrap_angle(pose.heading_rad + turn);
+  pose.facing = g;
+  return pose;
+}
 
 class PhysicsEngine {
  public:

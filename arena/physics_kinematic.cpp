@@ -2,6 +2,8 @@
 // positional corrections (robots are discs that push each other apart equally, walls clamp).
 // Cost is linear in the number of robots: neighbours come from a uniform grid.
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -31,7 +33,10 @@ class KinematicEngine final : public PhysicsEngine {
     find_contacts(poses, near);
     // A robot moves at most a few millimetres a tick, so contacts are shallow: a few relaxation
     // passes over this tick's contacts settle even a crowd at the nest. A contact that a push
-    // creates is found next tick.
+    // creates is found next tick. A pair pushed exactly apart is often left a rounding error
+    // inside contact distance, and the pushes that follow are too small to move a coordinate:
+    // a pass that moves nothing is a fixed point (the next would compute the same), so the
+    // passes stop there, with the result the full count would give.
     constexpr int kPasses = 12;
     for (int pass = 0; pass < kPasses && relax_contacts(poses); ++pass) {
     }
@@ -59,15 +64,16 @@ class KinematicEngine final : public PhysicsEngine {
     }
   }
 
-  // One pass pushing each overlapping pair apart equally; returns whether any overlapped.
+  // One pass pushing each overlapping pair apart equally; returns whether it moved any robot
+  // (bit for bit: even the sign of a zero counts, since later arithmetic could see it).
   bool relax_contacts(std::vector<RobotPose>& poses) {
     const double contact = 2 * radius_;
-    bool any = false;
+    bool moved = false;
     for (const auto& [i, j] : contacts_) {
       Vec2 d = poses[j].position - poses[i].position;
       const double d2 = d.norm2();
       if (d2 >= contact * contact) continue;
-      any = true;
+      const Vec2 before_i = poses[i].position, before_j = poses[j].position;
       double dist = std::sqrt(d2);
       const double depth = contact - dist;
       if (dist < 1e-12) {  // coincident centres: separate along x, deterministically
@@ -79,8 +85,14 @@ class KinematicEngine final : public PhysicsEngine {
       poses[j].position = poses[j].position + push * d;
       clamp_to_walls(poses[i].position);
       clamp_to_walls(poses[j].position);
+      moved = moved || !same_bits(before_i, poses[i].position) || !same_bits(before_j, poses[j].position);
     }
-    return any;
+    return moved;
+  }
+
+  static bool same_bits(Vec2 a, Vec2 b) {
+    return std::bit_cast<uint64_t>(a.x) == std::bit_cast<uint64_t>(b.x) &&
+           std::bit_cast<uint64_t>(a.y) == std::bit_cast<uint64_t>(b.y);
   }
 
   double radius_, wall_, separation_, dt_, reach_;

@@ -40,7 +40,9 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
             static_cast<float>(std::clamp(strength * std::max(0.0, 1.0 - 2.0 * delta / kPi), 0.0, 1.0));
       }
     }
-    if (sensors & kSenseRange) sense_range(static_cast<int>(i), o);
+    if (sensors & (kSenseRange | kSenseObstacle)) {
+      sense_range(static_cast<int>(i), (sensors & kSenseRange) != 0, o);
+    }
     if (sensors & kSenseCompass) {
       const double s = pose.facing.y, co = pose.facing.x;
       o.inputs[kInCompassNorth] = static_cast<float>(std::max(0.0, s));
@@ -54,7 +56,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     }
     if (sensors & kSensePheromone) {
       o.inputs[kInPheromoneHere] =
-          pm1(pheromones_.any_within(pose.position, c.pheromone_sense_radius_m));
+          pm1(pheromones_.any_within(pose.position, c.pheromone_sense_radius_m, &sense_hint_[i]));
     }
   }
 }
@@ -62,8 +64,9 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
 // Range detectors: four 90-degree sectors seeing robots and walls up to range_reach_m beyond
 // the body; reading 1 - gap / reach. A robot is seen in the sector holding the bearing of its
 // centre, at the gap between the two bodies. A wall is seen along the sector's ray closest to
-// the wall's normal, at the gap along that ray. The nearest obstacle is also reported.
-void World::sense_range(int i, RobotObservation& o) const {
+// the wall's normal, at the gap along that ray. The nearest obstacle is also reported; without
+// `sectors`, only it is (the readings then stay 0).
+void World::sense_range(int i, bool sectors, RobotObservation& o) const {
   const WorldConfig& c = *config_;
   const double r = c.robot_radius_m;
   const double reach = c.range_reach_m;
@@ -83,8 +86,10 @@ void World::sense_range(int i, RobotObservation& o) const {
     const double g = std::max(0.0, std::sqrt(d2) - 2 * r);
     const double ahead = d.x * dir.x + d.y * dir.y;
     const double left = dir.x * d.y - dir.y * d.x;
-    const int s = ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
-    gap[s] = std::min(gap[s], g);
+    if (sectors) {
+      const int s = ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
+      gap[s] = std::min(gap[s], g);
+    }
     if (g < nearest_robot_gap) {
       nearest_robot_gap = g;
       nearest_robot_rel = {ahead, left};
@@ -108,7 +113,7 @@ void World::sense_range(int i, RobotObservation& o) const {
       o.obstacle_gap_m = std::max(0.0, dist - r);
       o.obstacle_direction = unit(normal_rel);
     }
-    for (int s = 0; s < 4; ++s) {
+    for (int s = 0; sectors && s < 4; ++s) {
       // Angle between the wall normal and the nearest ray of sector s.
       const double off = std::abs(wrap_angle(normal_rel - kEyeOffsets[s]));
       const double phi = std::max(0.0, off - 0.25 * kPi);
@@ -117,7 +122,7 @@ void World::sense_range(int i, RobotObservation& o) const {
       gap[s] = std::min(gap[s], g);
     }
   }
-  for (int s = 0; s < 4; ++s) {
+  for (int s = 0; sectors && s < 4; ++s) {
     o.inputs[kInRangeFront + s] = static_cast<float>(gap[s] < reach ? 1.0 - gap[s] / reach : 0.0);
   }
 }

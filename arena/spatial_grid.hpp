@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "arena/geometry.hpp"
@@ -123,6 +124,7 @@ class DynamicGrid {
   }
   // The indexed position of point i (as it was at the last rebuild).
   Vec2 point(std::size_t i) const { return points_[i]; }
+  const GridGeometry& geometry() const { return geom_; }
 
   template <typename F>
   void for_each_near(Vec2 p, double r, F&& f) const {
@@ -153,12 +155,13 @@ class DynamicGrid {
   std::vector<int> used_;
 };
 
-// For every indexed point, the other points of the grid cells that overlap the square of
-// half-width `half_width` around it, in the grid's visiting order. Built once per tick and
-// shared by the range sensors and the kinematic engine's contact search, which would otherwise
-// each walk the grid. A query over a smaller square finds its points here in the same order
-// (its cells are a sub-rectangle of these, visited row by row), among farther ones that its
-// distance test drops, so sharing changes no result.
+// For every indexed point, the other points within the square of half-width `half_width`
+// around it (per-axis distance at most that), in the grid's visiting order. Built once per tick
+// and shared by the range sensors and the kinematic engine's contact search, which would
+// otherwise each walk the grid. A query over a smaller square finds its points here in the same
+// order (its cells are a sub-rectangle of these, visited row by row), among farther ones that
+// its distance test drops, so sharing changes no result. The square test keeps the lists short
+// in a crowd: the grid's cells are twice the half-width, so they hold four times its area.
 class NeighbourLists {
  public:
   void build(const DynamicGrid& grid, std::size_t count, double half_width) {
@@ -167,12 +170,62 @@ class NeighbourLists {
     items_.clear();
     for (std::size_t i = 0; i < count; ++i) {
       start_[i] = static_cast<int>(items_.size());
-      grid.for_each_near(grid.point(i), half_width, [&](int j) {
-        if (static_cast<std::size_t>(j) != i) items_.push_back(j);
+      const Vec2 p = grid.point(i);
+      grid.for_each_near(p, half_width, [&](int j) {
+        const Vec2 q = grid.point(static_cast<std::size_t>(j));
+        if (static_cast<std::size_t>(j) != i && std::abs(q.x - p.x) <= half_width &&
+            std::abs(q.y - p.y) <= half_width) {
+          items_.push_back(j);
+        }
       });
     }
     start_[count] = static_cast<int>(items_.size());
   }
+
+  // The same lists as build() over a grid of geometry `cells` holding `points`, for a few
+  // points: every pair is tested, and each list sorted into the grid's visiting order (by cell,
+  // row by row, then by index), with no grid to fill. Cheaper than build() for a small swarm,
+  // whose neighbour cells are almost all empty.
+  static constexpr std::size_t kMaxPairPoints = 64;  // build_by_pairs: one bit per point
+  void build_by_pairs(const GridGeometry& cells, std::span<const Vec2> points, double half_width) {
+    half_width_ = half_width;
+    const std::size_t count = points.size();
+    if (count > kMaxPairPoints) throw std::logic_error("build_by_pairs: too many points");
+    start_.resize(count + 1);
+    cell_.resize(count);
+    xs_.resize(count);
+    ys_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      cell_[i] = cells.cell_of(points[i]);
+      xs_[i] = points[i].x;
+      ys_[i] = points[i].y;
+    }
+    // Each pair tested once, without branches; then each point's few hits sorted in.
+    hits_.assign(count, 0);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (std::size_t j = i + 1; j < count; ++j) {
+        const uint64_t in = (std::abs(xs_[j] - xs_[i]) <= half_width) &
+                            (std::abs(ys_[j] - ys_[i]) <= half_width);
+        hits_[i] |= in << j;
+        hits_[j] |= in << i;
+      }
+    }
+    items_.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t first = items_.size();
+      start_[i] = static_cast<int>(first);
+      for (uint64_t hits = hits_[i]; hits != 0; hits &= hits - 1) {
+        const int j = std::countr_zero(hits);
+        // Insertion by cell; indices arrive in increasing order, so ties stay in that order.
+        std::size_t k = items_.size();
+        items_.push_back(j);
+        for (; k > first && cell_[items_[k - 1]] > cell_[j]; --k) items_[k] = items_[k - 1];
+        items_[k] = j;
+      }
+    }
+    start_[count] = static_cast<int>(items_.size());
+  }
+
   double half_width() const { return half_width_; }
   std::span<const int> of(std::size_t i) const {
     return {items_.data() + start_[i], items_.data() + start_[i + 1]};
@@ -182,6 +235,10 @@ class NeighbourLists {
   double half_width_ = 0.0;
   std::vector<int> start_;
   std::vector<int> items_;
+  // build_by_pairs: each point's cell and coordinates.
+  std::vector<int> cell_;
+  std::vector<double> xs_, ys_;
+  std::vector<uint64_t> hits_;  // bit j of hits_[i]: j is i's neighbour
 };
 
 // Points fixed for a whole trial (seeds), stored cell by cell (compressed rows). A point can be

@@ -73,6 +73,8 @@ World::World(const WorldSetup& s)
   picked_up_.assign(n, 0);
   delivered_.assign(n, 0);
   wheels_.resize(n);
+  sense_hint_.assign(n, -1);
+  lay_hint_.assign(n, -1);
   physics_ = make_physics_engine(s.physics, *config_, poses_);
   index_robots();
 }
@@ -86,7 +88,7 @@ void World::step(std::span<const RobotCommand> commands) {
     auto clamp = [vmax](double v) { return std::isfinite(v) ? std::clamp(v, -vmax, vmax) : 0.0; };
     wheels_[i] = {clamp(c.left_mps), clamp(c.right_mps)};
     if (c.lay == LayPheromone::here) {
-      if (!pheromones_.any_within(poses_[i].position, clearance)) {
+      if (!pheromones_.any_within(poses_[i].position, clearance, &lay_hint_[i])) {
         pheromones_.lay(poses_[i].position, tick_);
       }
     } else if (c.lay == LayPheromone::at_point && std::isfinite(c.pheromone_point.x) &&
@@ -105,6 +107,14 @@ void World::step(std::span<const RobotCommand> commands) {
 }
 
 void World::index_robots() {
+  // Below this many robots, testing every pair beats maintaining the grid (bench_arena).
+  constexpr std::size_t kPairsUpTo = 16;
+  if (poses_.size() <= kPairsUpTo) {
+    positions_.resize(poses_.size());
+    for (std::size_t i = 0; i < poses_.size(); ++i) positions_[i] = poses_[i].position;
+    near_.build_by_pairs(neighbours_.geometry(), positions_, near_half_m_);
+    return;
+  }
   neighbours_.rebuild(poses_, [](const RobotPose& p) { return p.position; });
   near_.build(neighbours_, poses_.size(), near_half_m_);
 }

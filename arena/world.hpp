@@ -77,7 +77,7 @@ class World {
  private:
   void pick_up_and_deliver();
   void index_robots();
-  void sense_range(int robot, RobotObservation& o) const;
+  void sense_range(int robot, bool sectors, RobotObservation& o) const;
 
   const WorldConfig* config_;
   const Distribution* distribution_;
@@ -91,11 +91,17 @@ class World {
   std::vector<WheelSpeeds> wheels_;
   std::vector<SeedEvent> events_;
   PheromoneField pheromones_;
+  // Per robot, the pheromone marker its last "pheromone here" sensing and its last lay-clearance
+  // check found: look-up hints (PheromoneField::any_within), which change no answer, so the
+  // const observe() may update them.
+  mutable std::vector<int64_t> sense_hint_;
+  std::vector<int64_t> lay_hint_;
   std::unique_ptr<PhysicsEngine> physics_;
   // The robots' positions at the start of the tick, and each robot's neighbours in it: the
   // range sensors' look-up and the kinematic engine's broad phase. Rebuilt once per tick, after
   // the robots move.
-  DynamicGrid neighbours_;
+  DynamicGrid neighbours_;  // used for large swarms only, and its geometry for all
+  std::vector<Vec2> positions_;  // small swarms: the robots' positions, for the pair test
   NeighbourLists near_;
   double near_half_m_;
   int64_t tick_ = 0;

@@ -90,7 +90,7 @@ class ScriptedTrial {
 
   void step() {
     RobotObservation o;
-    world_->observe(kSenseRange, {&o, 1});
+    world_->observe(kSenseObstacle, {&o, 1});
     last_ = o;
     const RobotCommand c = brain_->step(o, *world_);
     world_->step({&c, 1});

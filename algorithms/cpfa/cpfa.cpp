@@ -9,7 +9,7 @@ class Cpfa final : public Algorithm {
  public:
   explicit Cpfa(const CpfaModel& model) : model_(model) {}
   std::string name() const override { return "cpfa"; }
-  unsigned sensors() const override { return kSenseRange; }
+  unsigned sensors() const override { return kSenseObstacle; }
   std::unique_ptr<SwarmController> make_controller() const override {
     return std::make_unique<PerRobotController<CpfaBrain, CpfaModel>>(model_);
   }

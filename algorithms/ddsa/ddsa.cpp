@@ -11,7 +11,7 @@ class Ddsa final : public Algorithm {
   explicit Ddsa(DdsaParams p) : p_(p) {}
   std::string name() const override { return "ddsa"; }
   // The range detectors feed obstacle avoidance; position, heading and holding come always.
-  unsigned sensors() const override { return kSenseRange; }
+  unsigned sensors() const override { return kSenseObstacle; }
   std::unique_ptr<SwarmController> make_controller() const override {
     return std::make_unique<PerRobotController<DdsaBrain, DdsaParams>>(p_);
   }

@@ -44,7 +44,7 @@ class RandomWalk final : public Algorithm {
  public:
   explicit RandomWalk(RandomWalkParams p) : p_(p) {}
   std::string name() const override { return "random"; }
-  unsigned sensors() const override { return kSenseRange; }
+  unsigned sensors() const override { return kSenseObstacle; }
   std::unique_ptr<SwarmController> make_controller() const override {
     return std::make_unique<PerRobotController<RandomWalkBrain, RandomWalkParams>>(p_);
   }
