@@ -74,25 +74,36 @@ void World::sense_range(int i, bool sectors, RobotObservation& o) const {
   double gap[4] = {reach, reach, reach, reach};
   o.obstacle_gap_m = std::numeric_limits<double>::infinity();
   // Robots: classify by the bearing of their centre without trigonometry, in the robot's frame
-  // (ahead, to the left); the nearest one's bearing is computed once at the end.
+  // (ahead, to the left); the nearest one's bearing is computed once at the end. The gap is
+  // non-decreasing in the squared distance, so a robot farther than the nearest one so far (in
+  // its sector, or at all) cannot change a reading, and its square root is skipped.
   const Vec2 dir = pose.facing;
   const double seen = c.range_sight_m();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   Vec2 nearest_robot_rel{0.0, 0.0};
-  double nearest_robot_gap = std::numeric_limits<double>::infinity();
+  double nearest_robot_gap = kInf, nearest_d2 = kInf;
+  double sector_d2[4] = {kInf, kInf, kInf, kInf};
+  auto gap_at = [r](double d2) { return std::max(0.0, std::sqrt(d2) - 2 * r); };
   for (const int j : near_.of(static_cast<std::size_t>(i))) {
     const Vec2 d = poses_[j].position - pose.position;
     const double d2 = d.norm2();
     if (d2 >= seen * seen) continue;
-    const double g = std::max(0.0, std::sqrt(d2) - 2 * r);
     const double ahead = d.x * dir.x + d.y * dir.y;
     const double left = dir.x * d.y - dir.y * d.x;
     if (sectors) {
       const int s = ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
-      gap[s] = std::min(gap[s], g);
+      if (d2 <= sector_d2[s]) {
+        sector_d2[s] = d2;
+        gap[s] = std::min(gap[s], gap_at(d2));
+      }
     }
-    if (g < nearest_robot_gap) {
-      nearest_robot_gap = g;
-      nearest_robot_rel = {ahead, left};
+    if (d2 <= nearest_d2) {
+      nearest_d2 = d2;
+      const double g = gap_at(d2);
+      if (g < nearest_robot_gap) {
+        nearest_robot_gap = g;
+        nearest_robot_rel = {ahead, left};
+      }
     }
   }
   if (nearest_robot_gap < reach) {

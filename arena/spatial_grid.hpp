@@ -200,22 +200,26 @@ class NeighbourLists {
       xs_[i] = points[i].x;
       ys_[i] = points[i].y;
     }
-    // Each pair tested once, without branches; then each point's few hits sorted in.
-    hits_.assign(count, 0);
+    // Each pair tested once, without branches (bit j of hits[i]: j is i's neighbour); then
+    // each point's few hits sorted in.
+    uint64_t hits[kMaxPairPoints];
+    std::fill_n(hits, count, uint64_t{0});
     for (std::size_t i = 0; i < count; ++i) {
+      const double x = xs_[i], y = ys_[i];
+      uint64_t mine = hits[i];
       for (std::size_t j = i + 1; j < count; ++j) {
-        const uint64_t in = (std::abs(xs_[j] - xs_[i]) <= half_width) &
-                            (std::abs(ys_[j] - ys_[i]) <= half_width);
-        hits_[i] |= in << j;
-        hits_[j] |= in << i;
+        const uint64_t in = (std::abs(xs_[j] - x) <= half_width) & (std::abs(ys_[j] - y) <= half_width);
+        mine |= in << j;
+        hits[j] |= in << i;
       }
+      hits[i] = mine;
     }
     items_.clear();
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t first = items_.size();
       start_[i] = static_cast<int>(first);
-      for (uint64_t hits = hits_[i]; hits != 0; hits &= hits - 1) {
-        const int j = std::countr_zero(hits);
+      for (uint64_t h = hits[i]; h != 0; h &= h - 1) {
+        const int j = std::countr_zero(h);
         // Insertion by cell; indices arrive in increasing order, so ties stay in that order.
         std::size_t k = items_.size();
         items_.push_back(j);
@@ -238,7 +242,6 @@ class NeighbourLists {
   // build_by_pairs: each point's cell and coordinates.
   std::vector<int> cell_;
   std::vector<double> xs_, ys_;
-  std::vector<uint64_t> hits_;  // bit j of hits_[i]: j is i's neighbour
 };
 
 // Points fixed for a whole trial (seeds), stored cell by cell (compressed rows). A point can be
