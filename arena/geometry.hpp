@@ -28,9 +28,19 @@ inline Vec2 unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle
 // Wraps an angle to [-pi, pi).
 inline double wrap_angle(double a) {
   if (a >= -kPi && a < kPi) return a;
-  a = std::fmod(a + kPi, kTwoPi);
-  if (a < 0) a += kTwoPi;
-  return a - kPi;
+  double b = a + kPi;
+  // b mod 2 pi as std::fmod gives it, without the call for the usual |b| < 4 pi: there one
+  // subtraction of 2 pi is exact (Sterbenz), so the result is fmod's bit for bit, but for the
+  // sign of a zero, which cannot reach the return value (a zero becomes -pi either way).
+  if (b >= kTwoPi && b < 2 * kTwoPi) {
+    b -= kTwoPi;
+  } else if (b <= -kTwoPi && b > -2 * kTwoPi) {
+    b += kTwoPi;
+  } else if (!(b > -kTwoPi && b < kTwoPi)) {
+    b = std::fmod(b, kTwoPi);  // far out, infinite or NaN
+  }
+  if (b < 0) b += kTwoPi;
+  return b - kPi;
 }
 
 // Bearing of `to` seen from `from`, in [-pi, pi].
