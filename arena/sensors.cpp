@@ -52,7 +52,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     }
     if (sensors & kSenseHolding) o.inputs[kInHolding] = pm1(o.holding);
     if (sensors & kSenseSeedHere) {
-      o.inputs[kInSeedHere] = pm1(count_seeds_on_ground_within(pose.position, c.pickup_radius_m) > 0);
+      o.inputs[kInSeedHere] = pm1(any_seed_on_ground_within(pose.position, c.pickup_radius_m));
     }
     if (sensors & kSensePheromone) {
       o.inputs[kInPheromoneHere] =

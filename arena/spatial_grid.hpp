@@ -279,6 +279,16 @@ class StaticGrid {
       for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
     });
   }
+  // Calls stop(i) for the points near p until it returns true; returns whether it did.
+  template <typename F>
+  bool find_near(Vec2 p, double r, F&& stop) const {
+    return occupied_.find_set(geom_.cells_near(p, r), [&](int c) {
+      for (int k = start_[c]; k < start_[c + 1]; ++k) {
+        if (stop(items_[k])) return true;
+      }
+      return false;
+    });
+  }
 
  private:
   GridGeometry geom_;

@@ -168,6 +168,13 @@ int World::count_seeds_on_ground_within(Vec2 p, double radius) const {
   return n;
 }
 
+bool World::any_seed_on_ground_within(Vec2 p, double radius) const {
+  const double r2 = radius * radius;
+  return seed_grid_.find_near(p, radius, [&](int s) {
+    return seed_state_[s] == SeedState::ground && distance2(p, seeds_[s]) <= r2;
+  });
+}
+
 bool World::conservation_holds() const {
   int ground = 0, carried = 0, delivered = 0;
   for (SeedState s : seed_state_) {

@@ -53,6 +53,7 @@ class World {
 
   // Queries a localised controller may make of the world.
   int count_seeds_on_ground_within(Vec2 p, double radius) const;
+  bool any_seed_on_ground_within(Vec2 p, double radius) const;
   const PheromoneField& pheromones() const { return pheromones_; }
 
   const WorldConfig& config() const { return *config_; }

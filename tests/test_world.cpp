@@ -4,6 +4,7 @@
 
 #include "arena/pheromones.hpp"
 #include "arena/world.hpp"
+#include "common/rng.hpp"
 #include "test_helpers.hpp"
 
 namespace forage {
@@ -48,6 +49,24 @@ TEST(World, PicksTheNearestSeedAndAtMostOne) {
   EXPECT_EQ(w->pickups(), 1);
   w->step(stop);
   EXPECT_EQ(w->pickups(), 1);
+}
+
+TEST(World, AnySeedWithinAgreesWithTheCount) {
+  const WorldConfig c;
+  Rng rng(4);
+  std::vector<Vec2> seeds;
+  for (int i = 0; i < 300; ++i) seeds.push_back({rng.uniform(-1, 1), rng.uniform(-1, 1)});
+  auto w = scripted_world(c, seeds, {RobotPose::at({3, 3}, 0)});
+  int hits = 0;
+  for (int q = 0; q < 3000; ++q) {
+    const Vec2 p{rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2)};
+    const double radius = q % 2 ? 0.09 : 0.03;
+    const bool any = w->count_seeds_on_ground_within(p, radius) > 0;
+    EXPECT_EQ(w->any_seed_on_ground_within(p, radius), any) << q;
+    hits += any;
+  }
+  EXPECT_GT(hits, 300);
+  EXPECT_LT(hits, 2700);
 }
 
 TEST(World, SeedJustOutOfReachIsNotPickedUp) {
