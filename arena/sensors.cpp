@@ -16,7 +16,25 @@ float pm1(bool b) { return b ? 1.0f : -1.0f; }
 
 void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
   const WorldConfig& c = *config_;
-  for (std::size_t i = 0; i < poses_.size(); ++i) {
+  const std::size_t n = poses_.size();
+  if (sensors & kSenseLight) {
+    // Reading = exp(-2d/3) * max(0, 1 - 2 delta / pi), d the 3D distance to the light above
+    // the nest and delta the angle between the eye's axis and the bearing to the nest. In passes
+    // over all robots: the square roots and divisions vectorise, and the libm calls then find
+    // their arguments ready instead of each waiting for its own chain.
+    light_strength_.resize(n);
+    light_bearing_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = poses_[i].position;
+      light_strength_[i] = -2.0 * std::sqrt(p.norm2() + c.light_height_m * c.light_height_m) / 3.0;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 p = poses_[i].position;
+      light_strength_[i] = std::exp(light_strength_[i]);  // the exponent, then the strength
+      light_bearing_[i] = std::atan2(-p.y, -p.x);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
     RobotObservation& o = out[i];
     const RobotPose& pose = poses_[i];
     o.position = pose.position;
@@ -28,12 +46,8 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     o.inputs.fill(0.0f);
     o.inputs[kInBias] = 1.0f;
     if (sensors & kSenseLight) {
-      // Reading = exp(-2d/3) * max(0, 1 - 2 delta / pi), d the 3D distance to the light above
-      // the nest and delta the angle between the eye's axis and the bearing to the nest.
-      const Vec2 p = pose.position;
-      const double d = std::sqrt(p.norm2() + c.light_height_m * c.light_height_m);
-      const double strength = std::exp(-2.0 * d / 3.0);
-      const double to_nest = std::atan2(-p.y, -p.x) - pose.heading_rad;
+      const double strength = light_strength_[i];
+      const double to_nest = light_bearing_[i] - pose.heading_rad;
       for (int e = 0; e < 4; ++e) {
         const double delta = std::abs(wrap_angle(to_nest - kEyeOffsets[e]));
         o.inputs[kInLightFront + e] =

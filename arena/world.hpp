@@ -96,6 +96,8 @@ class World {
   // check found: look-up hints (PheromoneField::any_within), which change no answer, so the
   // const observe() may update them.
   mutable std::vector<int64_t> sense_hint_;
+  // observe()'s scratch for the light sensor, per robot: exp(-2d/3) and the nest's bearing.
+  mutable std::vector<double> light_strength_, light_bearing_;
   std::vector<int64_t> lay_hint_;
   std::unique_ptr<PhysicsEngine> physics_;
   // The robots' positions at the start of the tick, and each robot's neighbours in it: the
