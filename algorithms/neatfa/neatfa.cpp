@@ -135,12 +135,20 @@ std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& s, const Wo
     return make_neatfa(synthetic_genome(kNeatInputCount, 3, nodes, connections, 1), options, world,
                        "synthetic genome");
   }
+  // For benchmarks: the genome grown to a given size with its function unchanged.
+  const int grow_nodes = s.take_int("grow_nodes", 0, 0, 100000);
+  const int grow_connections = s.take_int("grow_connections", 0, 0, 10000000);
   auto file = s.take("genome");
   const std::string path = file ? *file : default_neatfa_genome_path();
   if (!file && !std::filesystem::exists(path)) {
     fail("neatfa needs a genome: --genome FILE (no committed general controller at {})", path);
   }
-  return make_neatfa(neat::load_genome(path), options, world, path);
+  neat::Genome genome = neat::load_genome(path);
+  if (grow_nodes > 0 || grow_connections > 0) {
+    genome = grow_genome(genome, std::max<int>(grow_nodes, static_cast<int>(genome.nodes.size())),
+                         std::max(grow_connections, genome.enabled_connections()), 1);
+  }
+  return make_neatfa(genome, options, world, path);
 }
 
 }  // namespace forage
