@@ -66,7 +66,8 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     }
     if (sensors & kSenseHolding) o.inputs[kInHolding] = pm1(o.holding);
     if (sensors & kSenseSeedHere) {
-      o.inputs[kInSeedHere] = pm1(any_seed_on_ground_within(pose.position, c.pickup_radius_m));
+      o.inputs[kInSeedHere] = pm1(!known_no_seed_within_reach(static_cast<int>(i)) &&
+                                  any_seed_on_ground_within(pose.position, c.pickup_radius_m));
     }
     if (sensors & kSensePheromone) {
       o.inputs[kInPheromoneHere] =

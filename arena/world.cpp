@@ -74,6 +74,8 @@ World::World(const WorldSetup& s)
   delivered_.assign(n, 0);
   wheels_.resize(n);
   sense_hint_.assign(n, -1);
+  seed_free_centre_.resize(n);
+  seed_free_state_.assign(n, 0);
   lay_hint_.assign(n, -1);
   physics_ = make_physics_engine(s.physics, *config_, poses_);
   index_robots();
@@ -128,6 +130,7 @@ void World::pick_up_and_deliver() {
     delivered_[i] = 0;
     const Vec2 p = poses_[i].position;
     if (carrying_[i] < 0) {
+      if (known_no_seed_within_reach(static_cast<int>(i))) continue;
       // The nearest seed on the ground within reach (lowest index on a tie).
       int best = -1;
       double best_d2 = 0.0;
@@ -166,6 +169,28 @@ int World::count_seeds_on_ground_within(Vec2 p, double radius) const {
     if (seed_state_[s] == SeedState::ground && distance2(p, seeds_[s]) <= r2) ++n;
   });
   return n;
+}
+
+// Seeds on the ground only ever disappear, so a robot that found none within pickup radius plus
+// a margin of some point knows there is none within pickup radius of wherever it is while it
+// stays within the margin of that point (the 1e-6 m spare covers the rounding of the distance
+// tests): most ticks then need no look-up. Near seeds, where the wider look-up keeps failing,
+// it is retried only every few ticks.
+bool World::known_no_seed_within_reach(int i) const {
+  constexpr double kMargin = 0.15, kSpare = 1e-6;
+  constexpr int kRetryTicks = 8;
+  const Vec2 p = poses_[i].position;
+  int& state = seed_free_state_[i];
+  if (state > 0 && distance2(p, seed_free_centre_[i]) <= kMargin * kMargin) return true;
+  if (state > 0 || ++state > 0) {  // invalid now, or its wait is over: try a new point
+    if (!any_seed_on_ground_within(p, config_->pickup_radius_m + kMargin + kSpare)) {
+      seed_free_centre_[i] = p;
+      state = 1;
+      return true;
+    }
+    state = -kRetryTicks;
+  }
+  return false;
 }
 
 bool World::any_seed_on_ground_within(Vec2 p, double radius) const {

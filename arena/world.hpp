@@ -77,6 +77,7 @@ class World {
 
  private:
   void pick_up_and_deliver();
+  bool known_no_seed_within_reach(int robot) const;
   void index_robots();
   void sense_range(int robot, bool sectors, RobotObservation& o) const;
 
@@ -96,6 +97,12 @@ class World {
   // check found: look-up hints (PheromoneField::any_within), which change no answer, so the
   // const observe() may update them.
   mutable std::vector<int64_t> sense_hint_;
+  // Per robot, a point around which no seed lay on the ground within pickup radius + a margin
+  // when last looked (known_no_seed_within_reach), and whether it is valid (> 0) or how many
+  // ticks to wait before trying to find one again (<= 0). A cache, so the const observe() may
+  // update it.
+  mutable std::vector<Vec2> seed_free_centre_;
+  mutable std::vector<int> seed_free_state_;
   // observe()'s scratch for the light sensor, per robot: exp(-2d/3) and the nest's bearing.
   mutable std::vector<double> light_strength_, light_bearing_;
   std::vector<int64_t> lay_hint_;
