@@ -48,6 +48,9 @@ class Algorithm {
   virtual double pheromone_decay_per_s(const WorldConfig& config) const {
     return config.pheromone_decay_per_s;
   }
+  // How many trials its training advances in lockstep (one batch of run_batch): `forage bench`
+  // measures at this batch by default, so that it shows the speed training gets.
+  virtual int lockstep_trials() const { return 1; }
 };
 
 }  // namespace forage

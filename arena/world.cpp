@@ -92,6 +92,8 @@ void World::step(std::span<const RobotCommand> commands) {
     if (c.lay == LayPheromone::here) {
       if (!pheromones_.any_within(poses_[i].position, clearance, &lay_hint_[i])) {
         pheromones_.lay(poses_[i].position, tick_);
+        // The robot sits on its new marker: the best hint for its next look-ups.
+        lay_hint_[i] = sense_hint_[i] = pheromones_.laid_total() - 1;
       }
     } else if (c.lay == LayPheromone::at_point && std::isfinite(c.pheromone_point.x) &&
                std::isfinite(c.pheromone_point.y)) {

@@ -48,6 +48,29 @@ TEST(Cli, RunJsonIsParseableAndRepeatable) {
   EXPECT_EQ(ja, jb);
 }
 
+TEST(Cli, BenchMeasuresAtTheAlgorithmsTrainingBatch) {
+  // NeatFA evolution steps a genome's 10 trials in lockstep; the others run trial by trial.
+  for (const auto& [args, batch] : {std::pair{"bench -a neatfa --duration 5 -t 0.01 --json", 10},
+                                    std::pair{"bench -a cpfa --duration 5 -t 0.01 --json", 1},
+                                    std::pair{"bench -a cpfa --duration 5 -t 0.01 --batch 3 --json", 3}}) {
+    const auto r = run_forage(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["batch"], batch) << args;
+    EXPECT_EQ(j["trials"].get<int>() % batch, 0) << args;
+    EXPECT_GT(j["robot_ticks_per_second"].get<double>(), 0) << args;
+  }
+  // The grown benchmark genome: the paper's size, the same robots.
+  const auto grown = run_forage(
+      "run -a neatfa -k 2 -s 4 --duration 120 --set grow_nodes=50 --set grow_connections=251 --json");
+  const auto plain = run_forage("run -a neatfa -k 2 -s 4 --duration 120 --json");
+  ASSERT_EQ(grown.status, 0) << grown.err;
+  auto jg = nlohmann::json::parse(grown.out), jp = nlohmann::json::parse(plain.out);
+  jg.erase("wall_seconds");
+  jp.erase("wall_seconds");
+  EXPECT_EQ(jg, jp);
+}
+
 TEST(Cli, BadFlagsAreClearErrors) {
   expect_user_error("run -a nosuch", "unknown algorithm 'nosuch'");
   expect_user_error("run -d spiral", "unknown distribution 'spiral'");
@@ -62,6 +85,8 @@ TEST(Cli, BadFlagsAreClearErrors) {
   expect_user_error("run --set speed=3", "no setting 'speed'");
   expect_user_error("run --set step_m=abc", "not a number");
   expect_user_error("bench --seconds 0", "--seconds");
+  expect_user_error("bench --batch 0", "--batch");
+  expect_user_error("run -a neatfa --set grow_nodes=10", "grow_nodes");
   expect_user_error("run --bogus", "bogus");
   expect_user_error("frobnicate", "frobnicate");
 }

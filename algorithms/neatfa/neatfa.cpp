@@ -5,6 +5,7 @@
 
 #include "algorithms/neatfa/neat/genome_io.hpp"
 #include "algorithms/neatfa/neat/network.hpp"
+#include "algorithms/neatfa/neatfa_evolution.hpp"
 #include "algorithms/neatfa/synthetic_genome.hpp"
 #include "common/error.hpp"
 
@@ -77,6 +78,8 @@ class Neatfa final : public Algorithm {
         max_speed_(max_speed) {}
   std::string name() const override { return "neatfa"; }
   unsigned sensors() const override { return kSenseAll & ~options_.zeroed_inputs; }
+  // Evolution steps a genome's trials together: the paper's 10 per evaluation.
+  int lockstep_trials() const override { return NeatfaEvolutionConfig{}.trials; }
   std::unique_ptr<SwarmController> make_controller() const override {
     return std::make_unique<NeatfaController>(net_, options_, max_speed_);
   }
@@ -145,8 +148,8 @@ std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& s, const Wo
   }
   neat::Genome genome = neat::load_genome(path);
   if (grow_nodes > 0 || grow_connections > 0) {
-    genome = grow_genome(genome, std::max<int>(grow_nodes, static_cast<int>(genome.nodes.size())),
-                         std::max(grow_connections, genome.enabled_connections()), 1);
+    genome = grow_genome(genome, grow_nodes > 0 ? grow_nodes : static_cast<int>(genome.nodes.size()),
+                         grow_connections > 0 ? grow_connections : genome.enabled_connections(), 1);
   }
   return make_neatfa(genome, options, world, path);
 }

@@ -50,7 +50,8 @@ neat::Genome grow_genome(const neat::Genome& genome, int nodes, int connections,
   if (added_nodes < 0 || g.enabled_connections() + std::max(added_nodes, 0) > connections ||
       connections - g.enabled_connections() + static_cast<int64_t>(g.connections.size()) >
           targets * nodes) {
-    fail("grow genome: cannot grow {} nodes and {} connections to {} and {}", old_nodes,
+    fail("grow_nodes / grow_connections: a genome of {} nodes and {} connections cannot grow to {} "
+         "and {} (growing only adds)", old_nodes,
          g.enabled_connections(), nodes, connections);
   }
   Rng rng(seed);

@@ -1,6 +1,7 @@
 // forage bench: whole trials on one thread for about T seconds; robot-ticks per second.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -14,19 +15,22 @@ namespace {
 struct BenchOptions {
   ScenarioOptions scenario;
   double seconds = 5.0;
-  int batch = 1;
+  std::optional<int> batch;  // default: the algorithm's lockstep_trials()
   bool json = false;
 };
 
 void bench(const BenchOptions& o) {
   if (!(o.seconds > 0) || o.seconds > 86400) fail("--seconds: must be in (0, 86400], got {}", o.seconds);
-  if (o.batch < 1 || o.batch > 1000) fail("--batch: must be between 1 and 1000, got {}", o.batch);
+  if (o.batch && (*o.batch < 1 || *o.batch > 1000)) {
+    fail("--batch: must be between 1 and 1000, got {}", *o.batch);
+  }
   auto sc = resolve_scenario(o.scenario);
+  const int batch = o.batch.value_or(sc->algorithm->lockstep_trials());
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   double wall = 0;
   int64_t robot_ticks = 0, trials = 0;
-  std::vector<TrialSpec> specs(o.batch);
+  std::vector<TrialSpec> specs(batch);
   do {
     for (auto& s : specs) s = {trial_seed(sc->seed, static_cast<uint64_t>(trials++)), sc->distribution};
     for (const auto& r : run_batch(*sc->algorithm, sc->setup, specs)) robot_ticks += r.ticks * r.robots;
@@ -38,7 +42,7 @@ void bench(const BenchOptions& o) {
                              {"distribution", sc->distribution->name},
                              {"robots", sc->setup.robots},
                              {"physics", sc->physics_name},
-                             {"batch", o.batch},
+                             {"batch", batch},
                              {"trials", trials},
                              {"robot_ticks", robot_ticks},
                              {"wall_seconds", wall},
@@ -47,10 +51,10 @@ void bench(const BenchOptions& o) {
                              {"ns_per_robot_tick", 1e9 / rate}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("%s, %d robots, %s physics: %.3g robot-ticks/s (%.1f ns each), %.3g trials/s "
-                "(%lld trials in %.1f s, one thread)\n",
-                o.scenario.algorithm.c_str(), sc->setup.robots, sc->physics_name.c_str(), rate,
-                1e9 / rate, trials / wall, static_cast<long long>(trials), wall);
+    std::printf("%s, %d robots, %s physics, batches of %d: %.3g robot-ticks/s (%.1f ns each), "
+                "%.3g trials/s (%lld trials in %.1f s, one thread)\n",
+                o.scenario.algorithm.c_str(), sc->setup.robots, sc->physics_name.c_str(), batch,
+                rate, 1e9 / rate, trials / wall, static_cast<long long>(trials), wall);
   }
 }
 
@@ -61,7 +65,9 @@ void add_bench_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand("bench", "Measure simulation speed (robot-ticks per second, one thread)");
   opts->scenario.add_to(*c);
   c->add_option("--seconds,-t", opts->seconds, "How long to run")->capture_default_str();
-  c->add_option("--batch", opts->batch, "Trials advanced in lockstep per batch")->capture_default_str();
+  c->add_option("--batch", opts->batch,
+                "Trials advanced in lockstep per batch (default: as the algorithm trains; "
+                "NeatFA 10, others 1)");
   c->add_flag("--json", opts->json, "Print one JSON object");
   c->callback([opts] { bench(*opts); });
 }
