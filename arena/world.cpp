@@ -111,8 +111,9 @@ void World::step(std::span<const RobotCommand> commands) {
 }
 
 void World::index_robots() {
-  // Below this many robots, testing every pair beats maintaining the grid (bench_arena).
-  constexpr std::size_t kPairsUpTo = 16;
+  // Up to this many robots, testing every pair beats maintaining the grid (forage bench, random
+  // walk: 1.25x at 16 robots, 1.3x at 30, 1.7x at 64).
+  constexpr std::size_t kPairsUpTo = NeighbourLists::kMaxPairPoints;
   if (poses_.size() <= kPairsUpTo) {
     positions_.resize(poses_.size());
     for (std::size_t i = 0; i < poses_.size(); ++i) positions_[i] = poses_[i].position;

@@ -57,16 +57,25 @@ TEST(NeighbourLists, HoldExactlyThePointsWithinTheSquare) {
 
 TEST(NeighbourLists, PairBuilderGivesTheGridsListsInTheGridsOrder) {
   const double half = 0.27;
-  for (uint64_t seed = 1; seed <= 20; ++seed) {
-    // Small swarms, some of them all in one crowd, where the order within a list matters.
-    const auto points = test_points(seed, static_cast<int>(seed % 7), static_cast<int>(seed % 11));
-    DynamicGrid grid(5.0, 2 * half);
-    grid.rebuild(points);
-    NeighbourLists by_grid, by_pairs;
-    by_grid.build(grid, points.size(), half);
-    by_pairs.build_by_pairs(grid.geometry(), points, half);
-    EXPECT_EQ(lists_of(by_pairs, points.size()), lists_of(by_grid, points.size())) << "seed " << seed;
-    EXPECT_EQ(by_pairs.half_width(), half);
+  Rng jitter(17);
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    // Swarms up to the pair builder's limit, some all in one crowd, where the order within a
+    // list matters; each moved a little between builds, as robots are between ticks (the
+    // builder keeps its x order from one build to the next).
+    auto points = test_points(seed, static_cast<int>(seed * 7 % 40), static_cast<int>(seed % 23));
+    ASSERT_LE(points.size(), NeighbourLists::kMaxPairPoints);
+    NeighbourLists by_pairs;
+    for (int build = 0; build < 4; ++build) {
+      DynamicGrid grid(5.0, 2 * half);
+      grid.rebuild(points);
+      NeighbourLists by_grid;
+      by_grid.build(grid, points.size(), half);
+      by_pairs.build_by_pairs(grid.geometry(), points, half);
+      EXPECT_EQ(lists_of(by_pairs, points.size()), lists_of(by_grid, points.size()))
+          << "seed " << seed << ", build " << build;
+      EXPECT_EQ(by_pairs.half_width(), half);
+      for (Vec2& p : points) p = {p.x + jitter.uniform(-0.2, 0.2), p.y + jitter.uniform(-0.2, 0.2)};
+    }
   }
 }
 
