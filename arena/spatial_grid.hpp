@@ -200,19 +200,17 @@ class NeighbourLists {
       xs_[i] = points[i].x;
       ys_[i] = points[i].y;
     }
-    // Each pair tested once, without branches (bit j of hits[i]: j is i's neighbour); then
-    // each point's few hits sorted in.
+    // Every pair tested without branches, in a loop of fixed length that vectorises (bit j of
+    // hits[i]: j is i's neighbour); then each point's few hits sorted in.
     uint64_t hits[kMaxPairPoints];
-    std::fill_n(hits, count, uint64_t{0});
     for (std::size_t i = 0; i < count; ++i) {
       const double x = xs_[i], y = ys_[i];
-      uint64_t mine = hits[i];
-      for (std::size_t j = i + 1; j < count; ++j) {
+      uint64_t mine = 0;
+      for (std::size_t j = 0; j < count; ++j) {
         const uint64_t in = (std::abs(xs_[j] - x) <= half_width) & (std::abs(ys_[j] - y) <= half_width);
         mine |= in << j;
-        hits[j] |= in << i;
       }
-      hits[i] = mine;
+      hits[i] = mine & ~(uint64_t{1} << i);
     }
     items_.clear();
     for (std::size_t i = 0; i < count; ++i) {
