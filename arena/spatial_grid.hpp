@@ -167,19 +167,21 @@ class NeighbourLists {
   void build(const DynamicGrid& grid, std::size_t count, double half_width) {
     half_width_ = half_width;
     start_.resize(count + 1);
-    items_.clear();
+    // Every candidate is written and kept only if it passes, without a branch: in a crowd a
+    // quarter of them pass, at random, which a branch would mispredict.
+    std::size_t n = 0;
     for (std::size_t i = 0; i < count; ++i) {
-      start_[i] = static_cast<int>(items_.size());
+      start_[i] = static_cast<int>(n);
       const Vec2 p = grid.point(i);
       grid.for_each_near(p, half_width, [&](int j) {
+        if (n == items_.size()) items_.resize(2 * n + 64);
         const Vec2 q = grid.point(static_cast<std::size_t>(j));
-        if (static_cast<std::size_t>(j) != i && std::abs(q.x - p.x) <= half_width &&
-            std::abs(q.y - p.y) <= half_width) {
-          items_.push_back(j);
-        }
+        items_[n] = j;
+        n += (static_cast<std::size_t>(j) != i) & (std::abs(q.x - p.x) <= half_width) &
+             (std::abs(q.y - p.y) <= half_width);
       });
     }
-    start_[count] = static_cast<int>(items_.size());
+    start_[count] = static_cast<int>(n);
   }
 
   // The same lists as build() over a grid of geometry `cells` holding `points`, for a few
