@@ -21,9 +21,15 @@ struct Vec2 {
   double norm() const { return std::sqrt(norm2()); }
 };
 
-inline double distance(Vec2 a, Vec2 b) { return (a - b).norm(); }
-inline constexpr double distance2(Vec2 a, Vec2 b) { return (a - b).norm2(); }
-inline Vec2 unit(double angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
+inline double distance(Vec2 a, Vec2 b) {
+  return (a - b).norm();
+}
+inline constexpr double distance2(Vec2 a, Vec2 b) {
+  return (a - b).norm2();
+}
+inline Vec2 unit(double angle_rad) {
+  return {std::cos(angle_rad), std::sin(angle_rad)};
+}
 
 // Wraps an angle to [-pi, pi).
 inline double wrap_angle(double a) {
@@ -44,6 +50,8 @@ inline double wrap_angle(double a) {
 }
 
 // Bearing of `to` seen from `from`, in [-pi, pi].
-inline double bearing(Vec2 from, Vec2 to) { return std::atan2(to.y - from.y, to.x - from.x); }
+inline double bearing(Vec2 from, Vec2 to) {
+  return std::atan2(to.y - from.y, to.x - from.x);
+}
 
 }  // namespace forage

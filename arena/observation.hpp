@@ -54,12 +54,14 @@ struct RobotObservation {
   bool holding = false;
   bool picked_up = false;  // a seed was picked up during the previous tick
   bool delivered = false;  // a seed was delivered during the previous tick
-  // The nearest robot or wall within range reach (kSenseRange or kSenseObstacle): gap from this robot's body to
-  // the obstacle's surface, and its direction in the robot's frame (x ahead, y to the left; not
-  // normalised), from which the bearing follows (left positive).
+  // The nearest robot or wall within range reach (kSenseRange or kSenseObstacle): gap from this
+  // robot's body to the obstacle's surface, and its direction in the robot's frame (x ahead, y to
+  // the left; not normalised), from which the bearing follows (left positive).
   double obstacle_gap_m = std::numeric_limits<double>::infinity();
   Vec2 obstacle_direction{1.0, 0.0};
-  double obstacle_bearing_rad() const { return std::atan2(obstacle_direction.y, obstacle_direction.x); }
+  double obstacle_bearing_rad() const {
+    return std::atan2(obstacle_direction.y, obstacle_direction.x);
+  }
 };
 
 enum class LayPheromone : uint8_t {

@@ -32,7 +32,9 @@ class PheromoneField {
   int64_t birth_tick(std::size_t k) const { return markers_[first_live_ + k].birth_tick; }
   double weight(std::size_t k, int64_t tick) const;
   // Serial number of marker k: unique for the trial, in laying order (for traces).
-  int64_t serial(std::size_t k) const { return base_serial_ + static_cast<int64_t>(first_live_ + k); }
+  int64_t serial(std::size_t k) const {
+    return base_serial_ + static_cast<int64_t>(first_live_ + k);
+  }
   int64_t laid_total() const { return base_serial_ + static_cast<int64_t>(markers_.size()); }
   int64_t lifetime_ticks() const { return lifetime_ticks_; }
 

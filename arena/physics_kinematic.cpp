@@ -3,8 +3,8 @@
 // Cost is linear in the number of robots: neighbours come from a uniform grid.
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <utility>
 
@@ -25,7 +25,8 @@ class KinematicEngine final : public PhysicsEngine {
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
             const NeighbourLists& near) override {
-    if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
+    if (near.half_width() < reach_)
+      throw std::logic_error("neighbour lists too short for contacts");
     for (std::size_t i = 0; i < poses.size(); ++i) {
       poses[i] = drive(poses[i], wheels[i], separation_, dt_);
       clamp_to_walls(poses[i].position);
@@ -85,7 +86,8 @@ class KinematicEngine final : public PhysicsEngine {
       poses[j].position = poses[j].position + push * d;
       clamp_to_walls(poses[i].position);
       clamp_to_walls(poses[j].position);
-      moved = moved || !same_bits(before_i, poses[i].position) || !same_bits(before_j, poses[j].position);
+      moved = moved || !same_bits(before_i, poses[i].position) ||
+              !same_bits(before_j, poses[j].position);
     }
     return moved;
   }

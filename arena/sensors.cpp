@@ -10,7 +10,9 @@ namespace {
 
 constexpr double kEyeOffsets[4] = {0.0, 0.5 * kPi, kPi, -0.5 * kPi};  // front, left, back, right
 
-float pm1(bool b) { return b ? 1.0f : -1.0f; }
+float pm1(bool b) {
+  return b ? 1.0f : -1.0f;
+}
 
 }  // namespace
 
@@ -50,8 +52,8 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
       const double to_nest = light_bearing_[i] - pose.heading_rad;
       for (int e = 0; e < 4; ++e) {
         const double delta = std::abs(wrap_angle(to_nest - kEyeOffsets[e]));
-        o.inputs[kInLightFront + e] =
-            static_cast<float>(std::clamp(strength * std::max(0.0, 1.0 - 2.0 * delta / kPi), 0.0, 1.0));
+        o.inputs[kInLightFront + e] = static_cast<float>(
+            std::clamp(strength * std::max(0.0, 1.0 - 2.0 * delta / kPi), 0.0, 1.0));
       }
     }
     if (sensors & (kSenseRange | kSenseObstacle)) {
@@ -106,7 +108,8 @@ void World::sense_range(int i, bool sectors, RobotObservation& o) const {
     const double ahead = d.x * dir.x + d.y * dir.y;
     const double left = dir.x * d.y - dir.y * d.x;
     if (sectors) {
-      const int s = ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
+      const int s =
+          ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
       if (d2 <= sector_d2[s]) {
         sector_d2[s] = d2;
         gap[s] = std::min(gap[s], gap_at(d2));

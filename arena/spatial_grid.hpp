@@ -20,8 +20,8 @@ class GridGeometry {
   GridGeometry() = default;
   // The cell count is capped so that a huge arena does not cost memory per square metre.
   GridGeometry(double half_extent, double min_cell, int max_cells_per_side = 2048) {
-    dim_ = std::clamp(static_cast<int>(std::floor(2 * half_extent / min_cell)), 1,
-                      max_cells_per_side);
+    dim_ =
+        std::clamp(static_cast<int>(std::floor(2 * half_extent / min_cell)), 1, max_cells_per_side);
     half_ = half_extent;
     inv_cell_ = dim_ / (2 * half_extent);
   }
@@ -209,7 +209,8 @@ class NeighbourLists {
       const double x = xs_[i], y = ys_[i];
       uint64_t mine = 0;
       for (std::size_t j = 0; j < count; ++j) {
-        const uint64_t in = (std::abs(xs_[j] - x) <= half_width) & (std::abs(ys_[j] - y) <= half_width);
+        const uint64_t in =
+            (std::abs(xs_[j] - x) <= half_width) & (std::abs(ys_[j] - y) <= half_width);
         mine |= in << j;
       }
       hits[i] = mine & ~(uint64_t{1} << i);

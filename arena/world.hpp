@@ -110,7 +110,7 @@ class World {
   // The robots' positions at the start of the tick, and each robot's neighbours in it: the
   // range sensors' look-up and the kinematic engine's broad phase. Rebuilt once per tick, after
   // the robots move.
-  DynamicGrid neighbours_;  // used for large swarms only, and its geometry for all
+  DynamicGrid neighbours_;       // used for large swarms only, and its geometry for all
   std::vector<Vec2> positions_;  // small swarms: the robots' positions, for the pair test
   NeighbourLists near_;
   double near_half_m_;

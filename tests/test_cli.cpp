@@ -50,9 +50,10 @@ TEST(Cli, RunJsonIsParseableAndRepeatable) {
 
 TEST(Cli, BenchMeasuresAtTheAlgorithmsTrainingBatch) {
   // NeatFA evolution steps a genome's 10 trials in lockstep; the others run trial by trial.
-  for (const auto& [args, batch] : {std::pair{"bench -a neatfa --duration 5 -t 0.01 --json", 10},
-                                    std::pair{"bench -a cpfa --duration 5 -t 0.01 --json", 1},
-                                    std::pair{"bench -a cpfa --duration 5 -t 0.01 --batch 3 --json", 3}}) {
+  for (const auto& [args, batch] :
+       {std::pair{"bench -a neatfa --duration 5 -t 0.01 --json", 10},
+        std::pair{"bench -a cpfa --duration 5 -t 0.01 --json", 1},
+        std::pair{"bench -a cpfa --duration 5 -t 0.01 --batch 3 --json", 3}}) {
     const auto r = run_forage(args);
     ASSERT_EQ(r.status, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
@@ -62,7 +63,8 @@ TEST(Cli, BenchMeasuresAtTheAlgorithmsTrainingBatch) {
   }
   // The grown benchmark genome: the paper's size, the same robots.
   const auto grown = run_forage(
-      "run -a neatfa -k 2 -s 4 --duration 120 --set grow_nodes=50 --set grow_connections=251 --json");
+      "run -a neatfa -k 2 -s 4 --duration 120 --set grow_nodes=50 --set grow_connections=251 "
+      "--json");
   const auto plain = run_forage("run -a neatfa -k 2 -s 4 --duration 120 --json");
   ASSERT_EQ(grown.status, 0) << grown.err;
   auto jg = nlohmann::json::parse(grown.out), jp = nlohmann::json::parse(plain.out);
@@ -103,11 +105,15 @@ TEST(Cli, BadConfigFilesAreClearErrors) {
   expect_user_error("run --config " + type, "world.duration_s: must be a number");
   const auto nan = temp_file("nan.toml", "[world]\nduration_s = nan\n");
   expect_user_error("run --config " + nan, "world.duration_s: must be a finite number");
-  const auto binary = temp_file("binary.toml", std::string("\x7f" "ELF\0\0\x01", 7));
+  const auto binary = temp_file("binary.toml", std::string("\x7f"
+                                                           "ELF\0\0\x01",
+                                                           7));
   expect_user_error("run --config " + binary, "binary.toml");
   const auto top = temp_file("top.toml", "robots = 3\n");
   expect_user_error("run --config " + top, "robots: unknown key");
-  const auto crowded = temp_file("crowded.toml", "[world]\nplacement_attempts = 50\n[[world.distributions]]\nname = \"dense\"\ncluster_sides = [1]\ncluster_counts = [100000]\n");
+  const auto crowded = temp_file("crowded.toml",
+                                 "[world]\nplacement_attempts = 50\n[[world.distributions]]\nname "
+                                 "= \"dense\"\ncluster_sides = [1]\ncluster_counts = [100000]\n");
   expect_user_error("run -d dense --config " + crowded, "could not place");
 }
 

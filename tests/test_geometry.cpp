@@ -41,8 +41,8 @@ TEST(Geometry, WrapAngleIsFmodsBitForBit) {
   }
   for (double a : edges) expect_same_bits(a);
   const double inf = std::numeric_limits<double>::infinity();
-  for (double a : {0.0, -0.0, 1e300, -1e300, inf, -inf,
-                   std::numeric_limits<double>::quiet_NaN(), 1e-320}) {
+  for (double a :
+       {0.0, -0.0, 1e300, -1e300, inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1e-320}) {
     expect_same_bits(a);
   }
   Rng rng(5);

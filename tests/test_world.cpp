@@ -42,7 +42,8 @@ TEST(World, PickupDeliveryAndFitness) {
 
 TEST(World, PicksTheNearestSeedAndAtMostOne) {
   const WorldConfig c;
-  auto w = scripted_world(c, {{2.0, 2.0}, {2.04, 2.0}, {2.08, 2.0}}, {RobotPose::at({2.05, 2.0}, 0)});
+  auto w =
+      scripted_world(c, {{2.0, 2.0}, {2.04, 2.0}, {2.08, 2.0}}, {RobotPose::at({2.05, 2.0}, 0)});
   std::vector<RobotCommand> stop{kStop};
   w->step(stop);
   EXPECT_EQ(w->carried_seed(0), 1);
@@ -88,7 +89,8 @@ TEST(World, ConservationHoldsThroughAWholeTrial) {
   Rng rng(1);
   std::vector<RobotCommand> cmd(10);
   for (int t = 0; t < 16 * 300; ++t) {
-    for (auto& k : cmd) k = {rng.uniform(-0.16, 0.16), rng.uniform(-0.16, 0.16), LayPheromone::no, {}};
+    for (auto& k : cmd)
+      k = {rng.uniform(-0.16, 0.16), rng.uniform(-0.16, 0.16), LayPheromone::no, {}};
     w.step(cmd);
     ASSERT_TRUE(w.conservation_holds());
   }

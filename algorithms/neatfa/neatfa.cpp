@@ -24,9 +24,12 @@ struct InputGroup {
   int first, count;
 };
 constexpr InputGroup kInputGroups[] = {
-    {"light", kSenseLight, kInLightFront, 4},     {"range", kSenseRange, kInRangeFront, 4},
-    {"compass", kSenseCompass, kInCompassNorth, 4}, {"holding", kSenseHolding, kInHolding, 1},
-    {"seed", kSenseSeedHere, kInSeedHere, 1},      {"pheromone", kSensePheromone, kInPheromoneHere, 1},
+    {"light", kSenseLight, kInLightFront, 4},
+    {"range", kSenseRange, kInRangeFront, 4},
+    {"compass", kSenseCompass, kInCompassNorth, 4},
+    {"holding", kSenseHolding, kInHolding, 1},
+    {"seed", kSenseSeedHere, kInSeedHere, 1},
+    {"pheromone", kSensePheromone, kInPheromoneHere, 1},
 };
 
 class NeatfaController final : public SwarmController {
@@ -58,7 +61,8 @@ class NeatfaController final : public SwarmController {
       RobotCommand& c = commands[l];
       c.left_mps = out(l, kOutLeft) * max_speed_;
       c.right_mps = out(l, kOutRight) * max_speed_;
-      c.lay = options_.lay_pheromones && out(l, kOutLay) > 0 ? LayPheromone::here : LayPheromone::no;
+      c.lay =
+          options_.lay_pheromones && out(l, kOutLay) > 0 ? LayPheromone::here : LayPheromone::no;
     }
   }
 
@@ -106,15 +110,18 @@ unsigned parse_input_groups(const std::string& names) {
       }
     }
     if (!known) {
-      fail("zero_inputs: unknown input group '{}' (expected light, range, compass, holding, seed, "
-           "pheromone)", name);
+      fail(
+          "zero_inputs: unknown input group '{}' (expected light, range, compass, holding, seed, "
+          "pheromone)",
+          name);
     }
   }
   return flags;
 }
 
-std::shared_ptr<const Algorithm> make_neatfa(const neat::Genome& genome, const NeatfaOptions& options,
-                                             const WorldConfig& world, const std::string& where) {
+std::shared_ptr<const Algorithm> make_neatfa(const neat::Genome& genome,
+                                             const NeatfaOptions& options, const WorldConfig& world,
+                                             const std::string& where) {
   const int in = genome.count(neat::NodeType::kInput), out = genome.count(neat::NodeType::kOutput);
   if (in != kNeatInputCount || out != 3) {
     fail("{}: a NeatFA genome needs {} inputs and 3 outputs, this one has {} and {}", where,
@@ -148,8 +155,9 @@ std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& s, const Wo
   }
   neat::Genome genome = neat::load_genome(path);
   if (grow_nodes > 0 || grow_connections > 0) {
-    genome = grow_genome(genome, grow_nodes > 0 ? grow_nodes : static_cast<int>(genome.nodes.size()),
-                         grow_connections > 0 ? grow_connections : genome.enabled_connections(), 1);
+    genome =
+        grow_genome(genome, grow_nodes > 0 ? grow_nodes : static_cast<int>(genome.nodes.size()),
+                    grow_connections > 0 ? grow_connections : genome.enabled_connections(), 1);
   }
   return make_neatfa(genome, options, world, path);
 }

@@ -18,9 +18,9 @@ neat::Genome synthetic_genome(int inputs, int outputs, int nodes, int connection
   }
   neat::Genome g;
   for (int i = 0; i < nodes; ++i) {
-    const neat::NodeType type = i < inputs                ? neat::NodeType::kInput
-                                : i < inputs + outputs    ? neat::NodeType::kOutput
-                                                          : neat::NodeType::kHidden;
+    const neat::NodeType type = i < inputs             ? neat::NodeType::kInput
+                                : i < inputs + outputs ? neat::NodeType::kOutput
+                                                       : neat::NodeType::kHidden;
     g.nodes.push_back({i, type});
   }
   Rng rng(seed);
@@ -30,7 +30,8 @@ neat::Genome synthetic_genome(int inputs, int outputs, int nodes, int connection
     used.insert({static_cast<int>(rng.below(nodes)), to});
   }
   while (static_cast<int>(used.size()) < connections) {
-    used.insert({static_cast<int>(rng.below(nodes)), inputs + static_cast<int>(rng.below(targets))});
+    used.insert(
+        {static_cast<int>(rng.below(nodes)), inputs + static_cast<int>(rng.below(targets))});
   }
   int64_t innovation = 0;
   for (const auto& [from, to] : used) {
@@ -50,9 +51,10 @@ neat::Genome grow_genome(const neat::Genome& genome, int nodes, int connections,
   if (added_nodes < 0 || g.enabled_connections() + std::max(added_nodes, 0) > connections ||
       connections - g.enabled_connections() + static_cast<int64_t>(g.connections.size()) >
           targets * nodes) {
-    fail("grow_nodes / grow_connections: a genome of {} nodes and {} connections cannot grow to {} "
-         "and {} (growing only adds)", old_nodes,
-         g.enabled_connections(), nodes, connections);
+    fail(
+        "grow_nodes / grow_connections: a genome of {} nodes and {} connections cannot grow to {} "
+        "and {} (growing only adds)",
+        old_nodes, g.enabled_connections(), nodes, connections);
   }
   Rng rng(seed);
   int next_id = g.nodes.empty() ? 0 : g.nodes.back().id + 1;

@@ -20,7 +20,8 @@ struct BenchOptions {
 };
 
 void bench(const BenchOptions& o) {
-  if (!(o.seconds > 0) || o.seconds > 86400) fail("--seconds: must be in (0, 86400], got {}", o.seconds);
+  if (!(o.seconds > 0) || o.seconds > 86400)
+    fail("--seconds: must be in (0, 86400], got {}", o.seconds);
   if (o.batch && (*o.batch < 1 || *o.batch > 1000)) {
     fail("--batch: must be between 1 and 1000, got {}", *o.batch);
   }
@@ -32,8 +33,10 @@ void bench(const BenchOptions& o) {
   int64_t robot_ticks = 0, trials = 0;
   std::vector<TrialSpec> specs(batch);
   do {
-    for (auto& s : specs) s = {trial_seed(sc->seed, static_cast<uint64_t>(trials++)), sc->distribution};
-    for (const auto& r : run_batch(*sc->algorithm, sc->setup, specs)) robot_ticks += r.ticks * r.robots;
+    for (auto& s : specs)
+      s = {trial_seed(sc->seed, static_cast<uint64_t>(trials++)), sc->distribution};
+    for (const auto& r : run_batch(*sc->algorithm, sc->setup, specs))
+      robot_ticks += r.ticks * r.robots;
     wall = std::chrono::duration<double>(clock::now() - start).count();
   } while (wall < o.seconds);
   const double rate = robot_ticks / wall;
@@ -51,10 +54,11 @@ void bench(const BenchOptions& o) {
                              {"ns_per_robot_tick", 1e9 / rate}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("%s, %d robots, %s physics, batches of %d: %.3g robot-ticks/s (%.1f ns each), "
-                "%.3g trials/s (%lld trials in %.1f s, one thread)\n",
-                o.scenario.algorithm.c_str(), sc->setup.robots, sc->physics_name.c_str(), batch,
-                rate, 1e9 / rate, trials / wall, static_cast<long long>(trials), wall);
+    std::printf(
+        "%s, %d robots, %s physics, batches of %d: %.3g robot-ticks/s (%.1f ns each), "
+        "%.3g trials/s (%lld trials in %.1f s, one thread)\n",
+        o.scenario.algorithm.c_str(), sc->setup.robots, sc->physics_name.c_str(), batch, rate,
+        1e9 / rate, trials / wall, static_cast<long long>(trials), wall);
   }
 }
 
@@ -62,7 +66,8 @@ void bench(const BenchOptions& o) {
 
 void add_bench_command(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
-  CLI::App* c = app.add_subcommand("bench", "Measure simulation speed (robot-ticks per second, one thread)");
+  CLI::App* c =
+      app.add_subcommand("bench", "Measure simulation speed (robot-ticks per second, one thread)");
   opts->scenario.add_to(*c);
   c->add_option("--seconds,-t", opts->seconds, "How long to run")->capture_default_str();
   c->add_option("--batch", opts->batch,
