@@ -9,21 +9,9 @@
 namespace forage {
 namespace {
 
+using testing::expect_user_error;
 using testing::run_forage;
-
-std::string temp_file(const std::string& name, const std::string& contents) {
-  const std::string path = ::testing::TempDir() + name;
-  std::ofstream(path) << contents;
-  return path;
-}
-
-void expect_user_error(const std::string& args, const std::string& fragment) {
-  const auto r = run_forage(args);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-  EXPECT_EQ(r.err.rfind("forage: error: ", 0), 0u) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << "\n" << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-}
+using testing::temp_file;
 
 TEST(Cli, HelpListsTheSubcommands) {
   const auto r = run_forage("--help");

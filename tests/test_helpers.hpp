@@ -4,8 +4,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -73,6 +75,27 @@ inline CommandResult run_forage(const std::string& args) {
   }
   std::remove(err_file.c_str());
   return r;
+}
+
+// Runs `forage ARGS` expecting a user error: status 2 and one line on stderr, starting
+// "forage: error: " and holding `fragment`. Returns the result for further checks.
+inline CommandResult expect_user_error(const std::string& args, const std::string& fragment) {
+  const CommandResult r = run_forage(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("forage: error: ", 0), 0u) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos)
+      << "expected '" << fragment << "' from " << args << "\n"
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+  return r;
+}
+
+// Writes `contents` to the test temporary folder as `name` (unique across the test programs,
+// which run in parallel) and returns its path.
+inline std::string temp_file(const std::string& name, const std::string& contents) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path, std::ios::binary) << contents;
+  return path;
 }
 
 }  // namespace forage::testing

@@ -85,13 +85,8 @@ void expect_all_refused(const std::vector<Case>& cases, const fs::path& file, co
     SCOPED_TRACE(c.name);
     write(file, c.contents);
     const auto before = snapshot(out);
-    const auto r = run_forage(args);
-    EXPECT_EQ(r.status, 2) << r.err;
-    EXPECT_EQ(r.err.rfind("forage: error: ", 0), 0u) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    const auto r = testing::expect_user_error(args, c.expect);
     EXPECT_NE(r.err.find(file.filename().string()), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find(c.expect), std::string::npos) << "expected '" << c.expect << "' in\n"
-                                                       << r.err;
     EXPECT_EQ(snapshot(out), before);
   }
 }

@@ -15,50 +15,43 @@ namespace forage {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::expect_user_error;
 using testing::run_forage;
 
+// Unique names in the shared temporary folder.
 std::string config_file(const std::string& name, const std::string& contents) {
-  const fs::path path = fs::path(::testing::TempDir()) / ("limits_" + name);
-  std::ofstream(path) << contents;
-  return path.string();
-}
-
-void expect_refused(const std::string& args, const std::string& fragment) {
-  const auto r = run_forage(args);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-  EXPECT_EQ(r.err.rfind("forage: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << args << "\n" << r.err;
+  return testing::temp_file("limits_" + name, contents);
 }
 
 TEST(Limits, AbsurdFlagsAreRefused) {
-  expect_refused("run -n 10001", "--robots");
-  expect_refused("run -k 1000001", "--trials");
-  expect_refused("run --duration 1e7", "--duration");
-  expect_refused("neat xor --population 1000000", "--population");
-  expect_refused("neat xor --generations 2000000", "--generations");
+  expect_user_error("run -n 10001", "--robots");
+  expect_user_error("run -k 1000001", "--trials");
+  expect_user_error("run --duration 1e7", "--duration");
+  expect_user_error("neat xor --population 1000000", "--population");
+  expect_user_error("neat xor --generations 2000000", "--generations");
 }
 
 TEST(Limits, AbsurdConfigValuesAreRefused) {
   const auto arena = config_file("arena.toml", "[world]\narena_half_m = 501\n");
-  expect_refused("run --config " + arena, "world.arena_half_m: must be in [0.5, 500]");
+  expect_user_error("run --config " + arena, "world.arena_half_m: must be in [0.5, 500]");
   const auto week = config_file("week.toml", "[world]\nduration_s = 700000\n");
-  expect_refused("run --config " + week, "world.duration_s: must be in");
+  expect_user_error("run --config " + week, "world.duration_s: must be in");
   const auto seeds = config_file("seeds.toml",
                                  "[world]\n[[world.distributions]]\nname = \"d\"\n"
                                  "cluster_sides = [10, 1]\ncluster_counts = [9000, 200000]\n");
-  expect_refused("run --config " + seeds, "more than 1000000 seeds");
+  expect_user_error("run --config " + seeds, "more than 1000000 seeds");
   const auto ga = config_file("ga.toml", "[ga]\npopulation = 200000\n");
-  expect_refused("evolve cpfa --out /nonexistent/x --config " + ga, "ga.population: must be in");
+  expect_user_error("evolve cpfa --out /nonexistent/x --config " + ga, "ga.population: must be in");
   const auto neat = config_file("neat.toml",
                                 "[evolution]\ndistributions = [\"random\"]\n"
                                 "[neat]\npopulation_size = 100001\n");
-  expect_refused("evolve neatfa --out /nonexistent/x --config " + neat,
-                 "neat.population_size: must be in");
+  expect_user_error("evolve neatfa --out /nonexistent/x --config " + neat,
+                    "neat.population_size: must be in");
   const auto lanes = config_file("lanes.toml",
                                  "[evolution]\ndistributions = [\"random\", \"clustered\"]\n"
                                  "robots = 1000\ntrials = 1000\n");
-  expect_refused("evolve neatfa --out /nonexistent/x --config " + lanes,
-                 "robots x trials x distributions must be at most 1000000");
+  expect_user_error("evolve neatfa --out /nonexistent/x --config " + lanes,
+                    "robots x trials x distributions must be at most 1000000");
 }
 
 // The large cases of docs/limits.md, scaled to a second or two each.

@@ -425,13 +425,6 @@ TEST_F(MalformedTrace, Truncated) {
 
 // --- The command line -------------------------------------------------------------------
 
-void expect_cli_error(const std::string& args, const std::string& fragment) {
-  const auto r = testing::run_forage(args);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-  EXPECT_EQ(r.err.rfind("forage: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
-}
-
 TEST(TraceCli, RunWritesATraceWhoseTotalsMatchItsOutput) {
   const std::string path = temp_path("cli.jsonl.gz");
   const auto r =
@@ -454,18 +447,23 @@ TEST(TraceCli, RunWritesATraceWhoseTotalsMatchItsOutput) {
 }
 
 TEST(TraceCli, BadTraceOptionsAreClearErrors) {
-  expect_cli_error("run -k 2 --trace " + temp_path("x.jsonl"), "--trace: records one trial");
-  expect_cli_error("run --trace-every 4", "--trace-every: needs --trace");
-  expect_cli_error("run --trace-every 0 --trace " + temp_path("x.jsonl"), "--trace-every");
-  expect_cli_error("run --duration 1 --trace /nonexistent-dir/t.jsonl", "/nonexistent-dir/t.jsonl");
-  expect_cli_error("view " + temp_path("nonexistent.jsonl"), "nonexistent.jsonl: no such file");
+  testing::expect_user_error("run -k 2 --trace " + temp_path("x.jsonl"),
+                             "--trace: records one trial");
+  testing::expect_user_error("run --trace-every 4", "--trace-every: needs --trace");
+  testing::expect_user_error("run --trace-every 0 --trace " + temp_path("x.jsonl"),
+                             "--trace-every");
+  testing::expect_user_error("run --duration 1 --trace /nonexistent-dir/t.jsonl",
+                             "/nonexistent-dir/t.jsonl");
+  testing::expect_user_error("view " + temp_path("nonexistent.jsonl"),
+                             "nonexistent.jsonl: no such file");
   const std::string bad =
       write_lines("view_bad.jsonl", {R"({"format":"forage-trace","version":7})"});
-  expect_cli_error("view " + bad, "view_bad.jsonl: line 1: trace format version 7");
+  testing::expect_user_error("view " + bad, "view_bad.jsonl: line 1: trace format version 7");
   const std::string good = temp_path("view_good.jsonl");
   ASSERT_EQ(testing::run_forage("run --duration 2 --trace " + good).status, 0);
-  expect_cli_error("view " + good + " --port 70000", "--port");
-  expect_cli_error("view " + good + " --viewer-dir /tmp/nowhere", "not the viewer's folder");
+  testing::expect_user_error("view " + good + " --port 70000", "--port");
+  testing::expect_user_error("view " + good + " --viewer-dir /tmp/nowhere",
+                             "not the viewer's folder");
 }
 
 }  // namespace
