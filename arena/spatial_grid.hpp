@@ -5,11 +5,13 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <vector>
 
 #include "arena/geometry.hpp"
+#include "arena/square_mask.hpp"
 
 namespace forage {
 
@@ -195,24 +197,20 @@ class NeighbourLists {
     if (count > kMaxPairPoints) throw std::logic_error("build_by_pairs: too many points");
     start_.resize(count + 1);
     cell_.resize(count);
-    xs_.resize(count);
-    ys_.resize(count);
+    // Padded with NaN, which no square holds, to whole vectors for square_mask.
+    const std::size_t padded = (count + kSquareMaskLanes - 1) / kSquareMaskLanes * kSquareMaskLanes;
+    xs_.assign(padded, std::numeric_limits<double>::quiet_NaN());
+    ys_.assign(padded, std::numeric_limits<double>::quiet_NaN());
     for (std::size_t i = 0; i < count; ++i) {
       cell_[i] = cells.cell_of(points[i]);
       xs_[i] = points[i].x;
       ys_[i] = points[i].y;
     }
-    // Every pair tested without branches, in a loop of fixed length that vectorises (bit j of
-    // hits[i]: j is i's neighbour); then each point's few hits sorted in.
+    // Every pair tested without branches (bit j of hits[i]: j is i's neighbour); then each
+    // point's few hits sorted in.
     uint64_t hits[kMaxPairPoints];
     for (std::size_t i = 0; i < count; ++i) {
-      const double x = xs_[i], y = ys_[i];
-      uint64_t mine = 0;
-      for (std::size_t j = 0; j < count; ++j) {
-        const uint64_t in =
-            (std::abs(xs_[j] - x) <= half_width) & (std::abs(ys_[j] - y) <= half_width);
-        mine |= in << j;
-      }
+      const uint64_t mine = square_mask(xs_.data(), ys_.data(), padded, xs_[i], ys_[i], half_width);
       hits[i] = mine & ~(uint64_t{1} << i);
     }
     items_.clear();
