@@ -44,12 +44,13 @@ struct TurnMemo {
   int next = 0;
 
   void cos_sin(double t, double& c, double& s) {
-    for (int k = 0; k < 2; ++k) {
-      if (turn[k] == t) {
-        c = cos[k];
-        s = sin[k];
-        return;
-      }
+    // The slot is chosen without a branch: robots turning left and right interleave, which a
+    // branch per slot would mispredict. A turn is never in both slots (it is stored on a miss).
+    const int k = turn[1] == t;
+    if (turn[k] == t) {
+      c = cos[k];
+      s = sin[k];
+      return;
     }
     c = std::cos(t);
     s = std::sin(t);

@@ -79,6 +79,36 @@ TEST(NeighbourLists, PairBuilderGivesTheGridsListsInTheGridsOrder) {
   }
 }
 
+// The vector path against the plain comparisons, with points on the square's edges (where the
+// rounding of the difference decides), just beyond them, and the NaN padding (never inside).
+TEST(SquareMask, MatchesThePlainTestBitForBit) {
+  Rng rng(5);
+  const double half = 0.25;
+  for (std::size_t count = 1; count <= 64; ++count) {
+    const std::size_t padded = (count + kSquareMaskLanes - 1) / kSquareMaskLanes * kSquareMaskLanes;
+    std::vector<double> xs(padded, std::nan("")), ys(padded, std::nan(""));
+    const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1);
+    for (std::size_t j = 0; j < count; ++j) {
+      switch (j % 4) {
+        case 0:
+          xs[j] = x + half, ys[j] = y - half;
+          break;
+        case 1:
+          xs[j] = std::nextafter(x - half, -9.0), ys[j] = y;
+          break;
+        default:
+          xs[j] = x + rng.uniform(-0.4, 0.4), ys[j] = y + rng.uniform(-0.4, 0.4);
+      }
+    }
+    uint64_t expected = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+      const bool in = std::abs(xs[j] - x) <= half && std::abs(ys[j] - y) <= half;
+      expected |= uint64_t{in} << j;
+    }
+    EXPECT_EQ(square_mask(xs.data(), ys.data(), padded, x, y, half), expected) << count;
+  }
+}
+
 TEST(Pheromones, HintChangesNoAnswer) {
   PheromoneField f(5.0, 0.0382, 0.001, 16);
   Rng rng(3);
