@@ -146,10 +146,17 @@ def ablation(rows, out):
     for r in rows:
         if r["algorithm"] != "neatfa":
             continue
-        kind = {"no-pheromones": "without", "with-pheromones": "with", "main": "with"}.get(r["label"])
+        # Labels "no-pheromones", "with-pheromones" and "main" (with), each optionally prefixed
+        # "SOURCE-" for the controllers of another experiment, which may share names with ours.
+        label, source, kind = r["label"], r["experiment"], None
+        for suffix, k in (("no-pheromones", "without"), ("with-pheromones", "with"), ("main", "with")):
+            if label == suffix or label.endswith("-" + suffix):
+                kind = k
+                source = label[: -len(suffix) - 1] or source
         if kind is None:
             continue
-        key = f'{r["trained_on"]}, {r["trained_robots"]} robots\non {r["evaluated_on"]}, {r["robots"]}'
+        key = (f'{source}: {r["trained_on"]}, {r["trained_robots"]} robots\n'
+               f'on {r["evaluated_on"]}, {r["robots"]}')
         pairs.setdefault(key, {})[kind] = (r["percent_mean"], r["percent_std"])
     pairs = {k: v for k, v in pairs.items() if "with" in v and "without" in v}
     if not pairs:

@@ -86,6 +86,9 @@ TEST_F(Experiments, WriteWellFormedTidyCsvs) {
     }
     const auto summary = read_csv(*root_ / name / "summary.csv");
     EXPECT_GT(summary.size(), 1u);
+    // Each summary row is one group's trials: none mixes two controllers of the same name.
+    for (std::size_t i = 1; i < summary.size(); ++i)
+      EXPECT_EQ(summary[i][8], "2") << name << " row " << i;
     const auto manifest = nlohmann::json::parse(read_file(*root_ / name / "manifest.json"));
     EXPECT_TRUE(manifest["finished"].get<bool>());
     EXPECT_EQ(manifest["scale"], "smoke");
@@ -113,11 +116,12 @@ TEST_F(Experiments, PlotScriptDrawsTheFigures) {
     GTEST_SKIP() << "python3-matplotlib is not installed (scripts/bootstrap installs it)";
   }
   const fs::path figures = *root_ / "figures";
-  const auto r = testing::run_forage("plot " + (*root_ / "experiment1").string() + " " +
-                                     (*root_ / "experiment2").string() + " " +
-                                     (*root_ / "experiment3").string() + " --out " + figures.string());
+  const auto r = testing::run_forage(
+      "plot " + (*root_ / "experiment1").string() + " " + (*root_ / "experiment2").string() + " " +
+      (*root_ / "experiment3").string() + " --out " + figures.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* f : {"figure6.png", "figure6.svg", "figure7.png", "figure8.png", "ablation.png"}) {
+  for (const char* f :
+       {"figure6.png", "figure6.svg", "figure7.png", "figure8.png", "ablation.png"}) {
     EXPECT_TRUE(fs::exists(figures / f)) << f;
   }
 }
@@ -145,16 +149,45 @@ TEST(ExperimentFiles, BadDefinitionsAreClearErrors) {
   };
   const std::string head = "[experiment]\nname = \"x\"\n[scales.s]\neval_trials = 1\n";
   expect_error("[experiment]\n", "experiment.name");
-  expect_error(head + "[[controller]]\nname = \"a\"\nalgorithm = \"alpha\"\n", "unknown value 'alpha'");
+  expect_error(head + "[[controller]]\nname = \"a\"\nalgorithm = \"alpha\"\n",
+               "unknown value 'alpha'");
   expect_error(head + "[[controller]]\nname = \"a\"\nalgorithm = \"ddsa\"\ntrain = \"evolve\"\n",
                "only neatfa and cpfa");
-  expect_error(head + "[[evaluation]]\ncontrollers = [\"ghost\"]\ndistributions = [\"random\"]\nrobots = [2]\n",
-               "no controller named 'ghost'");
+  expect_error(
+      head +
+          "[[evaluation]]\ncontrollers = [\"ghost\"]\ndistributions = [\"random\"]\nrobots = [2]\n",
+      "no controller named 'ghost'");
   expect_error(head + "[scales.t]\neval_trials = 0\n", "scales.t.eval_trials");
-  const auto r = testing::run_forage("experiment " + kExperiments + "experiment1.toml --scale huge --out /tmp/never");
+  const auto r = testing::run_forage("experiment " + kExperiments +
+                                     "experiment1.toml --scale huge --out /tmp/never");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("no scale 'huge'"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists("/tmp/never"));
+}
+
+TEST(ExperimentFiles, AControllerEvaluatedTwiceUnderOneLabelIsAClearError) {
+  // Both groups would write one file and one summary row (as experiment 1's and experiment 2's
+  // controllers of the same name once did): refused before anything is written.
+  const std::string evaluation =
+      "[[evaluation]]\nlabel = \"main\"\ncontrollers = [\"ddsa\"]\ndistributions = [\"random\"]\n"
+      "robots = [2]\n";
+  const auto spec = parse_experiment(
+      "[experiment]\nname = \"x\"\n[scales.smoke]\neval_trials = 1\n"
+      "[[controller]]\nname = \"ddsa\"\nalgorithm = \"ddsa\"\n" +
+          evaluation + evaluation,
+      "clash.toml");
+  const fs::path out = scratch("clash");
+  ExperimentOptions o;
+  o.scale = "smoke";
+  o.out = out;
+  auto backend = make_thread_backend(1);
+  try {
+    run_experiment(spec, o, *backend);
+    FAIL() << "ran";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("a second time"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace

@@ -6,11 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
+#include <nlohmann/json.hpp>
 
 #include "algorithms/cpfa/tuner.hpp"
 #include "algorithms/cpfa/tuning_output.hpp"
@@ -45,10 +46,10 @@ struct Variant {
   std::string trained_on = "-";  // distributions joined with '+', "-" if untrained
   int trained_robots = 0;        // 0 if untrained
   std::vector<std::string> train_distributions;
-  std::string train;        // evolve, none, file
+  std::string train;  // evolve, none, file
   std::string environments;
-  fs::path dir;             // evolved: the training folder
-  std::string file;         // train = file
+  fs::path dir;      // evolved: the training folder
+  std::string file;  // train = file
   std::map<std::string, std::string> settings;
 };
 
@@ -58,7 +59,9 @@ uint64_t name_hash(const std::string& s) {
   return h;
 }
 
-std::string join(const std::vector<std::string>& v, const char* sep) { return fmt::format("{}", fmt::join(v, sep)); }
+std::string join(const std::vector<std::string>& v, const char* sep) {
+  return fmt::format("{}", fmt::join(v, sep));
+}
 
 std::vector<Variant> variants_of(const ControllerSpec& c, const fs::path& controllers_dir) {
   std::vector<Variant> out;
@@ -140,18 +143,22 @@ ExperimentOutcome train_neatfa(const ExperimentSpec& spec, const Budget& b, cons
              : ExperimentOutcome::interrupted;
 }
 
-void train_cpfa(const ExperimentSpec& spec, const Budget& b, const Variant& v, EvaluationBackend& backend) {
+void train_cpfa(const ExperimentSpec& spec, const Budget& b, const Variant& v,
+                EvaluationBackend& backend) {
   if (fs::exists(v.dir / "done")) return;
   fs::remove_all(v.dir);  // an interrupted GA restarts: it keeps no checkpoint
   const toml::table config{
-      {"tuner", toml::table{{"kind", "ga"}, {"seed", static_cast<int64_t>(training_seed(spec, v) >> 1)}}},
+      {"tuner",
+       toml::table{{"kind", "ga"}, {"seed", static_cast<int64_t>(training_seed(spec, v) >> 1)}}},
       {"evaluation", toml::table{{"robots", v.trained_robots},
                                  {"distribution", v.train_distributions.at(0)},
                                  {"trials", b.cpfa_trials}}},
       {"ga", toml::table{{"population", b.cpfa_population}, {"generations", b.cpfa_generations}}},
       {"world", world_table(spec, b)}};
-  const TuningConfig tuning = parse_tuning_config(to_text(config), (v.dir / "config.toml").string());
-  TuningOutput output(v.dir, tuning, fmt::format("forage experiment {} (variant {})", spec.source, v.id));
+  const TuningConfig tuning =
+      parse_tuning_config(to_text(config), (v.dir / "config.toml").string());
+  TuningOutput output(v.dir, tuning,
+                      fmt::format("forage experiment {} (variant {})", spec.source, v.id));
   output.finish(run_cpfa_tuner(tuning, backend, &output));
   write_file_atomically(v.dir / "done", "");
 }
@@ -163,9 +170,11 @@ std::map<std::string, std::string> settings_of(const Variant& v, const Evaluatio
   for (const auto& [k, val] : e.settings) s[k] = val;
   const std::string file_key = v.algorithm == "neatfa" ? "genome" : "params";
   if (v.train == "evolve") {
-    s[file_key] = fs::absolute(v.dir / (v.algorithm == "neatfa" ? "champion.json" : "best.toml")).string();
+    s[file_key] =
+        fs::absolute(v.dir / (v.algorithm == "neatfa" ? "champion.json" : "best.toml")).string();
   } else if (v.train == "file") {
-    const fs::path file = fs::path(v.file).is_absolute() ? fs::path(v.file) : fs::path(FORAGE_SOURCE_DIR) / v.file;
+    const fs::path file =
+        fs::path(v.file).is_absolute() ? fs::path(v.file) : fs::path(FORAGE_SOURCE_DIR) / v.file;
     s[file_key] = fs::absolute(file).string();
   }
   return s;
@@ -187,7 +196,8 @@ ordered_json variant_json(const Variant& v, const fs::path& out) {
 std::vector<Variant> variants_from(const fs::path& other_out) {
   const fs::path manifest = other_out / "manifest.json";
   if (!fs::exists(manifest)) {
-    fail("{}: not found: run that experiment first (into {})", manifest.string(), other_out.string());
+    fail("{}: not found: run that experiment first (into {})", manifest.string(),
+         other_out.string());
   }
   const std::string where = manifest.string();
   const auto j = parse_json(read_file(manifest), where);
@@ -237,26 +247,30 @@ struct Group {
   fs::path file;
 };
 
-std::vector<std::string> trial_payloads(const ExperimentSpec& spec, const Budget& b, const Group& g) {
-  TrialRequest request{g.variant.algorithm, settings_of(g.variant, *g.evaluation), g.distribution, g.robots, 0};
+std::vector<std::string> trial_payloads(const ExperimentSpec& spec, const Budget& b,
+                                        const Group& g) {
+  TrialRequest request{g.variant.algorithm, settings_of(g.variant, *g.evaluation), g.distribution,
+                       g.robots, 0};
   std::vector<std::string> payloads;
   for (int k = 0; k < b.eval_trials; ++k) {
     // The same environments for every controller evaluated at this size and distribution.
-    request.seed = derive_seed(spec.seed, {kTagEnvironment, name_hash(g.distribution),
-                                           static_cast<uint64_t>(g.robots), static_cast<uint64_t>(k)});
+    request.seed =
+        derive_seed(spec.seed, {kTagEnvironment, name_hash(g.distribution),
+                                static_cast<uint64_t>(g.robots), static_cast<uint64_t>(k)});
     payloads.push_back(encode_trial_request(request));
   }
   return payloads;
 }
 
-std::string group_csv(const ExperimentSpec& spec, const Group& g, std::span<const std::string> results_text) {
+std::string group_csv(const ExperimentSpec& spec, const Group& g,
+                      std::span<const std::string> results_text) {
   std::string csv;
   for (std::size_t k = 0; k < results_text.size(); ++k) {
     const TrialResult r = decode_trial_result(results_text[k]);
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f}\n", spec.name, g.label,
-                       g.variant.algorithm, g.variant.id, g.variant.trained_on, g.variant.trained_robots,
-                       g.distribution, g.robots, k, r.seed, r.deliveries, r.percent_collected, r.fitness,
-                       r.fitness_percent);
+                       g.variant.algorithm, g.variant.id, g.variant.trained_on,
+                       g.variant.trained_robots, g.distribution, g.robots, k, r.seed, r.deliveries,
+                       r.percent_collected, r.fitness, r.fitness_percent);
   }
   return csv;
 }
@@ -289,7 +303,9 @@ void check_evaluation_file(const fs::path& path, int rows) {
 
 std::string summary_csv(const std::string& trials_csv) {
   // Group key: label..robots (columns 1-7); values: percent (11), fitness (12), fitness% (13).
-  struct Acc { std::vector<double> percent, fitness, fpercent; };
+  struct Acc {
+    std::vector<double> percent, fitness, fpercent;
+  };
   std::vector<std::string> order;
   std::map<std::string, Acc> groups;
   std::istringstream in(trials_csv);
@@ -307,18 +323,20 @@ std::string summary_csv(const std::string& trials_csv) {
   }
   std::string out =
       "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,n,"
-      "percent_mean,percent_std,fitness_mean,fitness_std,fitness_percent_mean,fitness_percent_std\n";
+      "percent_mean,percent_std,fitness_mean,fitness_std,fitness_percent_mean,fitness_percent_"
+      "std\n";
   for (const auto& key : order) {
     const auto& a = groups[key];
     const Summary p = summarize(a.percent), f = summarize(a.fitness), q = summarize(a.fpercent);
-    out += fmt::format("{},{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{:.4f}\n", key, p.n, p.mean, p.stddev,
-                       f.mean, f.stddev, q.mean, q.stddev);
+    out += fmt::format("{},{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{:.4f}\n", key, p.n, p.mean,
+                       p.stddev, f.mean, f.stddev, q.mean, q.stddev);
   }
   return out;
 }
 
 std::string git_commit() {
-  const std::string cmd = std::string("git -C '") + FORAGE_SOURCE_DIR + "' rev-parse HEAD 2>/dev/null";
+  const std::string cmd =
+      std::string("git -C '") + FORAGE_SOURCE_DIR + "' rev-parse HEAD 2>/dev/null";
   FILE* p = ::popen(cmd.c_str(), "r");
   if (!p) return "unknown";
   char buf[128] = {0};
@@ -340,8 +358,10 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
     } else if (finished) {
       fail("{}: holds a finished experiment; pass --force to run it again", o.out.string());
     } else if (!o.resume) {
-      fail("{}: holds an unfinished run; pass --resume to continue it (or --force to restart)", o.out.string());
-    } else if (j.is_discarded() || j.value("text", "") != spec.text || j.value("scale", "") != o.scale) {
+      fail("{}: holds an unfinished run; pass --resume to continue it (or --force to restart)",
+           o.out.string());
+    } else if (j.is_discarded() || j.value("text", "") != spec.text ||
+               j.value("scale", "") != o.scale) {
       fail("{}: the unfinished run used another experiment file or scale", o.out.string());
     }
   } else if (exists && !o.force) {
@@ -396,6 +416,41 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
       }
     }
   }
+  // The evaluation groups, on environments shared by every controller: known before training
+  // (the variants are), so that a clash is reported before anything is written.
+  std::vector<Group> groups;
+  std::set<std::string> group_files;
+  for (const auto& e : spec.evaluations) {
+    const std::vector<Variant>& pool =
+        e.from_experiment.empty() ? variants : imported.at(e.from_experiment);
+    for (const auto& name : e.controllers) {
+      bool found = false;
+      for (const auto& v : pool) {
+        if (v.controller != name) continue;
+        found = true;
+        const std::vector<int> sizes = e.at_training_size && v.trained_robots > 0
+                                           ? std::vector<int>{v.trained_robots}
+                                           : e.robots;
+        for (const auto& d : e.distributions) {
+          for (int n : sizes) {
+            const std::string file = fmt::format("{}__{}__{}__{}.csv", e.label, v.id, d, n);
+            // Two such groups would share one file and one summary row, silently mixing two
+            // controllers (another experiment's and this one's of the same name).
+            if (!group_files.insert(file).second) {
+              fail(
+                  "{}: evaluation '{}' evaluates controller {} on {} at {} robots a second time "
+                  "(another experiment's controller of the same name?): give it its own label",
+                  spec.source, e.label, v.id, d, n);
+            }
+            groups.push_back({e.label, v, &e, d, n, o.out / "evaluations" / file});
+          }
+        }
+      }
+      if (!found)
+        fail("{}: evaluation '{}': no controller '{}' in {}", spec.source, e.label, name,
+             e.from_experiment.empty() ? spec.name : e.from_experiment);
+    }
+  }
   prepare_folder(spec, o);
   const auto start = std::chrono::steady_clock::now();
 
@@ -423,8 +478,9 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
   write_file_atomically(o.out / "manifest.json", manifest.dump(2) + "\n");
 
   auto interrupted = [&] {
-    std::fprintf(stderr, "\nforage: interrupted; finished stages are kept. Resume with:\n"
-                         "  forage experiment %s --scale %s --out %s --resume\n",
+    std::fprintf(stderr,
+                 "\nforage: interrupted; finished stages are kept. Resume with:\n"
+                 "  forage experiment %s --scale %s --out %s --resume\n",
                  spec.source.c_str(), o.scale.c_str(), o.out.string().c_str());
     return ExperimentOutcome::interrupted;
   };
@@ -442,28 +498,6 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
   }
 
   // 2. Evaluations, on environments shared by every controller.
-  std::vector<Group> groups;
-  for (const auto& e : spec.evaluations) {
-    const std::vector<Variant>& pool =
-        e.from_experiment.empty() ? variants : imported.at(e.from_experiment);
-    for (const auto& name : e.controllers) {
-      bool found = false;
-      for (const auto& v : pool) {
-        if (v.controller != name) continue;
-        found = true;
-        const std::vector<int> sizes =
-            e.at_training_size && v.trained_robots > 0 ? std::vector<int>{v.trained_robots} : e.robots;
-        for (const auto& d : e.distributions) {
-          for (int n : sizes) {
-            groups.push_back({e.label, v, &e, d, n,
-                              o.out / "evaluations" / fmt::format("{}__{}__{}__{}.csv", e.label, v.id, d, n)});
-          }
-        }
-      }
-      if (!found) fail("{}: evaluation '{}': no controller '{}' in {}", spec.source, e.label, name,
-                       e.from_experiment.empty() ? spec.name : e.from_experiment);
-    }
-  }
   // In waves of several groups, so that every thread (and rank) has trials to run; each group's
   // file is written as soon as its wave is done, and a resumed run skips it.
   const Job job = experiment_trial_job(spec, o.scale);
@@ -496,7 +530,8 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
   write_file_atomically(o.out / "trials.csv", trials);
   write_file_atomically(o.out / "summary.csv", summary_csv(trials));
   manifest["finished"] = true;
-  manifest["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  manifest["wall_seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(o.out / "manifest.json", manifest.dump(2) + "\n");
   return ExperimentOutcome::finished;
 }
