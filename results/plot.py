@@ -142,7 +142,7 @@ def figure8(rows, out):
 
 
 def ablation(rows, out):
-    pairs = {}
+    pairs, order = {}, {}
     for r in rows:
         if r["algorithm"] != "neatfa":
             continue
@@ -158,10 +158,11 @@ def ablation(rows, out):
         key = (f'{source}: {r["trained_on"]}, {r["trained_robots"]} robots\n'
                f'on {r["evaluated_on"]}, {r["robots"]}')
         pairs.setdefault(key, {})[kind] = (r["percent_mean"], r["percent_std"])
+        order[key] = (source, r["trained_on"], r["trained_robots"], r["evaluated_on"], r["robots"])
     pairs = {k: v for k, v in pairs.items() if "with" in v and "without" in v}
     if not pairs:
         return
-    keys = sorted(pairs)
+    keys = sorted(pairs, key=order.get)  # by source, then swarm size as a number
     fig, ax = plt.subplots(figsize=(max(6, 1.1 * len(keys)), 4.5))
     for i, kind in enumerate(["with", "without"]):
         xs = [j + (i - 0.5) * 0.4 for j in range(len(keys))]
