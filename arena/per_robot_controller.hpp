@@ -4,6 +4,7 @@
 //   Brain(const Params&, const TrialContext&, int robot_index);
 //   RobotCommand step(const RobotObservation&, const World&);
 //   std::string_view state_name() const;
+#include <new>
 #include <vector>
 
 #include "arena/controller.hpp"
@@ -29,7 +30,10 @@ class PerRobotController final : public SwarmController {
       if (!active[t]) continue;
       for (int r = 0; r < robots_; ++r) {
         const std::size_t k = t * robots_ + r;
-        commands[k] = brains_[k].step(obs[k], *worlds[t]);
+        // Built in place: the brain's returned command initialises the slot directly (copy
+        // elision). Assigned, it went through the stack, and the copy's one wide load waited
+        // for the callee's narrower stores to it (a store-forwarding stall).
+        ::new (&commands[k]) RobotCommand(brains_[k].step(obs[k], *worlds[t]));
       }
     }
   }
