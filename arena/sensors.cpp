@@ -57,7 +57,11 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
       }
     }
     if (sensors & (kSenseRange | kSenseObstacle)) {
-      sense_range(static_cast<int>(i), (sensors & kSenseRange) != 0, o);
+      if (sensors & kSenseRange) {
+        sense_range<true>(static_cast<int>(i), o);
+      } else {
+        sense_range<false>(static_cast<int>(i), o);
+      }
     }
     if (sensors & kSenseCompass) {
       const double s = pose.facing.y, co = pose.facing.x;
@@ -83,7 +87,8 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
 // centre, at the gap between the two bodies. A wall is seen along the sector's ray closest to
 // the wall's normal, at the gap along that ray. The nearest obstacle is also reported; without
 // `sectors`, only it is (the readings then stay 0).
-void World::sense_range(int i, bool sectors, RobotObservation& o) const {
+template <bool sectors>
+void World::sense_range(int i, RobotObservation& o) const {
   const WorldConfig& c = *config_;
   const double r = c.robot_radius_m;
   const double reach = c.range_reach_m;

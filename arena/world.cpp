@@ -179,14 +179,15 @@ int World::count_seeds_on_ground_within(Vec2 p, double radius) const {
 // stays within the margin of that point (the 1e-6 m spare covers the rounding of the distance
 // tests): most ticks then need no look-up. Near seeds, where the wider look-up keeps failing,
 // it is retried only every few ticks.
-bool World::known_no_seed_within_reach(int i) const {
-  constexpr double kMargin = 0.15, kSpare = 1e-6;
+// The robot has left its zone, or has none: looks for a new one around it, unless it is still
+// waiting after a failed look (each look costs a seed look-up over a wider circle).
+bool World::found_seed_free_zone(int i) const {
+  constexpr double kSpare = 1e-6;
   constexpr int kRetryTicks = 8;
   const Vec2 p = poses_[i].position;
   int& state = seed_free_state_[i];
-  if (state > 0 && distance2(p, seed_free_centre_[i]) <= kMargin * kMargin) return true;
   if (state > 0 || ++state > 0) {  // invalid now, or its wait is over: try a new point
-    if (!any_seed_on_ground_within(p, config_->pickup_radius_m + kMargin + kSpare)) {
+    if (!any_seed_on_ground_within(p, config_->pickup_radius_m + kSeedFreeMargin + kSpare)) {
       seed_free_centre_[i] = p;
       state = 1;
       return true;

@@ -77,9 +77,22 @@ class World {
 
  private:
   void pick_up_and_deliver();
-  bool known_no_seed_within_reach(int robot) const;
+  // Whether no ground seed lies within pickup reach of the robot, as far as its seed-free zone
+  // tells: inline while it stays in the zone, which is most ticks.
+  bool known_no_seed_within_reach(int robot) const {
+    return (seed_free_state_[robot] > 0 &&
+            distance2(poses_[robot].position, seed_free_centre_[robot]) <=
+                kSeedFreeMargin * kSeedFreeMargin) ||
+           found_seed_free_zone(robot);
+  }
+  bool found_seed_free_zone(int robot) const;
   void index_robots();
-  void sense_range(int robot, bool sectors, RobotObservation& o) const;
+  // With `sectors` the four range readings too; without, only the nearest obstacle (compiled
+  // separately, so the obstacle-only sensing carries none of the sector work).
+  template <bool sectors>
+  void sense_range(int robot, RobotObservation& o) const;
+
+  static constexpr double kSeedFreeMargin = 0.15;  // how far a robot may move in its zone
 
   const WorldConfig* config_;
   const Distribution* distribution_;
