@@ -29,8 +29,10 @@ if(FORAGE_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 
-# No fused multiply-add contraction: results must not depend on the vector width.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# No fused multiply-add contraction: results must not depend on the vector width. Nothing
+# reads errno, so a square root is the bare instruction (the same correctly rounded value)
+# without a test and a call to set errno for a negative argument.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-math-errno)
 if(FORAGE_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -69,7 +69,9 @@ inline RobotPose drive(RobotPose pose, WheelSpeeds wheels, double wheel_separati
   const double v = 0.5 * (wheels.left_mps + wheels.right_mps);
   const double omega = (wheels.right_mps - wheels.left_mps) / wheel_separation_m;
   const double turn = omega * dt_s;
-  if (std::abs(turn) < 1e-9) {
+  // Equal wheel speeds (how navigating robots drive straight) make the turn exactly zero: tested
+  // first, since that test does not wait for the division, so a mispredicted branch costs less.
+  if (wheels.left_mps == wheels.right_mps || std::abs(turn) < 1e-9) {
     pose.position = pose.position + (v * dt_s) * pose.facing;
     pose.heading_rad = wrap_angle(pose.heading_rad + turn);
     return pose;
