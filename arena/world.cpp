@@ -177,10 +177,10 @@ int World::count_seeds_on_ground_within(Vec2 p, double radius) const {
 // Seeds on the ground only ever disappear, so a robot that found none within pickup radius plus
 // a margin of some point knows there is none within pickup radius of wherever it is while it
 // stays within the margin of that point (the 1e-6 m spare covers the rounding of the distance
-// tests): most ticks then need no look-up. Near seeds, where the wider look-up keeps failing,
-// it is retried only every few ticks.
-// The robot has left its zone, or has none: looks for a new one around it, unless it is still
-// waiting after a failed look (each look costs a seed look-up over a wider circle).
+// tests): most ticks then need no look-up (the inline known_no_seed_within_reach). Here the
+// robot has left its zone, or has none: it looks for a new one around it, unless it is still
+// waiting after a failed look (near seeds, where the wider look-up keeps failing, it is retried
+// only every few ticks).
 bool World::found_seed_free_zone(int i) const {
   constexpr double kSpare = 1e-6;
   constexpr int kRetryTicks = 8;

@@ -406,28 +406,21 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
       imported[e.from_experiment] = variants_from(o.out.parent_path() / e.from_experiment);
     }
   }
-  for (const auto& e : spec.evaluations) {
-    const bool trained_here = e.from_experiment.empty();
-    for (const auto& v : trained_here ? variants : imported.at(e.from_experiment)) {
-      const bool named = std::find(e.controllers.begin(), e.controllers.end(), v.controller) !=
-                         e.controllers.end();
-      if (named && (!trained_here || v.train != "evolve")) {
-        requested_algorithm(v.algorithm, settings_of(v, e), world);
-      }
-    }
-  }
   // The evaluation groups, on environments shared by every controller: known before training
-  // (the variants are), so that a clash is reported before anything is written.
+  // (the variants are), so that a clash is reported before anything is written too.
   std::vector<Group> groups;
   std::set<std::string> group_files;
   for (const auto& e : spec.evaluations) {
-    const std::vector<Variant>& pool =
-        e.from_experiment.empty() ? variants : imported.at(e.from_experiment);
+    const bool trained_here = e.from_experiment.empty();
+    const std::vector<Variant>& pool = trained_here ? variants : imported.at(e.from_experiment);
     for (const auto& name : e.controllers) {
       bool found = false;
       for (const auto& v : pool) {
         if (v.controller != name) continue;
         found = true;
+        if (!trained_here || v.train != "evolve") {
+          requested_algorithm(v.algorithm, settings_of(v, e), world);
+        }
         const std::vector<int> sizes = e.at_training_size && v.trained_robots > 0
                                            ? std::vector<int>{v.trained_robots}
                                            : e.robots;
