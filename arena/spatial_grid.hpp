@@ -198,7 +198,7 @@ class NeighbourLists {
     start_.resize(count + 1);
     cell_.resize(count);
     // Padded with NaN, which no square holds, to whole vectors for square_mask.
-    const std::size_t padded = (count + kSquareMaskLanes - 1) / kSquareMaskLanes * kSquareMaskLanes;
+    const std::size_t padded = square_mask_padded(count);
     xs_.assign(padded, std::numeric_limits<double>::quiet_NaN());
     ys_.assign(padded, std::numeric_limits<double>::quiet_NaN());
     for (std::size_t i = 0; i < count; ++i) {

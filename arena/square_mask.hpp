@@ -13,6 +13,9 @@ namespace forage {
 
 // Points are padded to a multiple of this many with NaN coordinates, which no square holds.
 constexpr std::size_t kSquareMaskLanes = 8;
+constexpr std::size_t square_mask_padded(std::size_t count) {
+  return (count + kSquareMaskLanes - 1) / kSquareMaskLanes * kSquareMaskLanes;
+}
 
 // Bit j is set when |xs[j] - x| <= half_width and |ys[j] - y| <= half_width, for j below
 // `padded` (a multiple of kSquareMaskLanes, at most 64). Every path computes the same IEEE

@@ -85,7 +85,7 @@ TEST(SquareMask, MatchesThePlainTestBitForBit) {
   Rng rng(5);
   const double half = 0.25;
   for (std::size_t count = 1; count <= 64; ++count) {
-    const std::size_t padded = (count + kSquareMaskLanes - 1) / kSquareMaskLanes * kSquareMaskLanes;
+    const std::size_t padded = square_mask_padded(count);
     std::vector<double> xs(padded, std::nan("")), ys(padded, std::nan(""));
     const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1);
     for (std::size_t j = 0; j < count; ++j) {
