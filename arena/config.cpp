@@ -40,7 +40,34 @@ std::vector<std::string> WorldConfig::distribution_names() const {
   return names;
 }
 
+const char* contact_rule_name(ContactRule rule) {
+  return rule == ContactRule::motor ? "motor" : "shove";
+}
+const char* pickup_rules_name(PickupRules rules) {
+  return rules == PickupRules::equal ? "equal" : "originals";
+}
+const char* start_layout_name(StartLayout layout) {
+  return layout == StartLayout::square ? "square" : "grid";
+}
+
 namespace {
+
+// Reads `key` as one of the names `name_of` gives the values of an enum with `count` members.
+template <typename Enum>
+void read_choice(TomlReader& t, std::string_view key, Enum& value, int count,
+                 const char* (*name_of)(Enum)) {
+  std::string text;
+  if (!t.get(key, text)) return;
+  std::vector<std::string> names;
+  for (int k = 0; k < count; ++k) {
+    names.emplace_back(name_of(static_cast<Enum>(k)));
+    if (text == names.back()) {
+      value = static_cast<Enum>(k);
+      return;
+    }
+  }
+  t.error(key, fmt::format("unknown value '{}' (expected one of: {})", text, fmt::join(names, ", ")));
+}
 
 void read_distributions(TomlReader& world, WorldConfig& config) {
   for (TomlReader& t : world.tables("distributions")) {
@@ -75,6 +102,9 @@ void read_distributions(TomlReader& world, WorldConfig& config) {
 }  // namespace
 
 void read_world_config(TomlReader& w, WorldConfig& c) {
+  read_choice(w, "rules", c.rules, 2, pickup_rules_name);
+  read_choice(w, "contacts", c.contacts, 2, contact_rule_name);
+  read_choice(w, "start", c.start, 2, start_layout_name);
   w.get("arena_half_m", c.arena_half_m, 0.5, kMaxArenaHalfM);
   w.get("nest_radius_m", c.nest_radius_m, 0.01, 100.0);
   w.get("light_height_m", c.light_height_m, 0.0, 100.0);
@@ -85,6 +115,7 @@ void read_world_config(TomlReader& w, WorldConfig& c) {
   w.get("wheel_separation_m", c.wheel_separation_m, 0.01, 2.0);
   w.get("max_wheel_speed_mps", c.max_wheel_speed_mps, 0.001, 10.0);
   w.get("start_half_m", c.start_half_m, 0.05, kMaxArenaHalfM);
+  w.get("start_grid_spacing_m", c.start_grid_spacing_m, 0.001, 10.0);
   w.get("seed_radius_m", c.seed_radius_m, 0.001, 1.0);
   w.get("pickup_radius_m", c.pickup_radius_m, 0.001, 2.0);
   w.get("cluster_spacing_m", c.cluster_spacing_m, 0.001, 10.0);
@@ -95,10 +126,16 @@ void read_world_config(TomlReader& w, WorldConfig& c) {
   w.get("range_reach_m", c.range_reach_m, 0.001, 10.0);
   w.get("pheromone_sense_radius_m", c.pheromone_sense_radius_m, 0.0, 10.0);
   w.get("pheromone_lay_clearance_m", c.pheromone_lay_clearance_m, 0.0, 10.0);
+  w.get("pheromone_reinforcement", c.pheromone_reinforcement);
+  w.get("pheromone_refresh_radius_m", c.pheromone_refresh_radius_m, 0.0, 10.0);
   w.get("pheromone_decay_per_s", c.pheromone_decay_per_s, 0.0, 1000.0);
   w.get("pheromone_min_weight", c.pheromone_min_weight, 1e-12, 0.999);
   w.get("box2d_velocity_iterations", c.box2d_velocity_iterations, 1, 100);
   w.get("box2d_position_iterations", c.box2d_position_iterations, 1, 100);
+  w.get("robot_mass_kg", c.robot_mass_kg, 0.001, 1000.0);
+  w.get("box2d_max_force_n", c.box2d_max_force_n, 0.0, 1e6);
+  w.get("box2d_max_torque_nm", c.box2d_max_torque_nm, 0.0, 1e6);
+  w.get("box2d_friction", c.box2d_friction, 0.0, 10.0);
   read_distributions(w, c);
   w.finish();
   validate_world_config(c, w.source());
@@ -112,6 +149,9 @@ void validate_world_config(const WorldConfig& c, const std::string& source) {
     bad("the start square (start_half_m + robot_radius_m) must lie inside the arena");
   }
   if (c.robot_radius_m * 4 > c.arena_half_m) bad("robot_radius_m is too large for the arena");
+  if (c.start == StartLayout::grid && c.start_grid_spacing_m < 2 * c.robot_radius_m) {
+    bad("start_grid_spacing_m must be at least the robot's diameter");
+  }
   // The kinematic engine resolves contacts once per tick: a robot may not move more than its
   // radius in one tick, or it could pass through another.
   if (c.max_wheel_speed_mps / c.ticks_per_second > 0.5 * c.robot_radius_m) {

@@ -25,7 +25,25 @@ struct Distribution {
 // The three distributions of SPEC 1: random, semi-clustered (power law) and clustered.
 std::vector<Distribution> standard_distributions();
 
+// How robots in contact interact (SPEC 1). `motor`: each robot is held by its motors, so a move
+// into contact is cut back by the robot(s) that moved toward the other; nobody is displaced.
+// `shove`: every overlap is split equally (the first SPEC's rule, kept for the fidelity table).
+enum class ContactRule : uint8_t { motor, shove };
+// Which pickup sensing each algorithm gets (SPEC 1): `equal` for all, or each algorithm's
+// `originals` (its own implementation's radius and check period).
+enum class PickupRules : uint8_t { equal, originals };
+// Start poses (SPEC 1): `square` random in the start square, `grid` 0.2 m apart facing east.
+enum class StartLayout : uint8_t { square, grid };
+
+const char* contact_rule_name(ContactRule rule);
+const char* pickup_rules_name(PickupRules rules);
+const char* start_layout_name(StartLayout layout);
+
 struct WorldConfig {
+  // Rule sets (SPEC 1), each one setting away from the first SPEC's behaviour.
+  PickupRules rules = PickupRules::equal;
+  ContactRule contacts = ContactRule::motor;
+  StartLayout start = StartLayout::square;
   // Arena and nest.
   double arena_half_m = 5.0;  // walls at x, y = +/-arena_half_m
   double nest_radius_m = 0.25;
@@ -39,6 +57,7 @@ struct WorldConfig {
   double wheel_separation_m = 0.14;
   double max_wheel_speed_mps = 0.16;
   double start_half_m = 1.0;  // start square [-h, h]^2, enlarged only if the swarm cannot fit
+  double start_grid_spacing_m = 0.2;  // the grid start's distance between neighbours
   // Seeds.
   double seed_radius_m = 0.05;
   double pickup_radius_m = 0.09;
@@ -49,14 +68,24 @@ struct WorldConfig {
   int placement_attempts = 10000;  // per cluster, before the layout is declared impossible
   // Sensors.
   double range_reach_m = 0.10;
-  double pheromone_sense_radius_m = 0.10;  // NeatFA input 15: 2R
+  double pheromone_sense_radius_m = 0.09;  // NeatFA input 15 (the original's sensing radius)
   double pheromone_lay_clearance_m = 0.05;  // NeatFA lays only if none within R
+  // A robot laying "here" refreshes every marker within this radius to weight 1 (the original
+  // NeatFA code; CPFA's markers, laid at a remembered point, are never reinforced).
+  bool pheromone_reinforcement = true;
+  double pheromone_refresh_radius_m = 0.09;
   // Pheromones.
   double pheromone_decay_per_s = 0.0382;
   double pheromone_min_weight = 0.001;
-  // Physics (box2d engine).
+  // Physics (box2d engine), modelled on ARGoS's dynamics2d foot-bot: each robot is driven toward
+  // its wheels' velocity by a joint of limited force and torque against a control body, which
+  // also holds a stopped robot in place; bodies rub with friction.
   int box2d_velocity_iterations = 6;
   int box2d_position_iterations = 2;
+  double robot_mass_kg = 1.6;
+  double box2d_max_force_n = 15.0;
+  double box2d_max_torque_nm = 150.0;
+  double box2d_friction = 0.7;
 
   std::vector<Distribution> distributions = standard_distributions();
 

@@ -48,9 +48,20 @@ class Algorithm {
   virtual double pheromone_decay_per_s(const WorldConfig& config) const {
     return config.pheromone_decay_per_s;
   }
+  // The pickup sensing of the algorithm's original implementation (SPEC 1, rules =
+  // "originals"); by default the world's.
+  virtual SeedSensing original_seed_sensing(const WorldConfig& config) const {
+    return {config.pickup_radius_m, 1};
+  }
   // How many trials its training advances in lockstep (one batch of run_batch): `forage bench`
   // measures at this batch by default, so that it shows the speed training gets.
   virtual int lockstep_trials() const { return 1; }
 };
+
+// The seed sensing a world running `algorithm` gets under the configured rule set.
+inline SeedSensing seed_sensing_for(const Algorithm& algorithm, const WorldConfig& config) {
+  return config.rules == PickupRules::originals ? algorithm.original_seed_sensing(config)
+                                                : SeedSensing{config.pickup_radius_m, 1};
+}
 
 }  // namespace forage

@@ -22,7 +22,12 @@ enum SensorGroup : unsigned {
   // The nearest obstacle alone (obstacle_gap_m, obstacle_direction), without the four sector
   // readings: all that obstacle avoidance needs. kSenseRange includes it.
   kSenseObstacle = 1u << 6,
+  // The originals' 24 proximity rays, 15 degrees apart, each reading 1 - gap / range reach
+  // along the ray (SPEC 3): their resultant (proximity_resultant) for obstacle avoidance.
+  kSenseProximity = 1u << 7,
 };
+
+inline constexpr int kProximityRays = 24;
 
 // Indices of the 16 NeatFA inputs, in the paper's order.
 enum NeatInput : int {
@@ -62,6 +67,11 @@ struct RobotObservation {
   double obstacle_bearing_rad() const {
     return std::atan2(obstacle_direction.y, obstacle_direction.x);
   }
+  // kSenseProximity: the sum of the 24 rays' readings times their directions, in the robot's
+  // frame (x ahead, y to the left); and the same sum over the rays' robot sightings alone (walls
+  // left out), for a target next to a wall.
+  Vec2 proximity_resultant{0.0, 0.0};
+  Vec2 proximity_robots{0.0, 0.0};
 };
 
 enum class LayPheromone : uint8_t {
@@ -75,6 +85,9 @@ struct RobotCommand {
   double right_mps = 0.0;
   LayPheromone lay = LayPheromone::no;
   Vec2 pheromone_point;
+  // Whether the robot looks for seeds this tick: the arena picks one up only then (SPEC 1: the
+  // controller's own rule; CPFA only while searching, DDSA only on its spiral).
+  bool looking = true;
 };
 
 }  // namespace forage

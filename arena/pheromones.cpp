@@ -22,7 +22,7 @@ void PheromoneField::lay(Vec2 position, int64_t tick) {
   const int cx = grid_.coord(position.x), cy = grid_.coord(position.y);
   const int cell = cy * grid_.dim() + cx;
   const int64_t serial = laid_total();
-  markers_.push_back({position, tick, newest_in_cell_[cell], cell});
+  markers_.push_back({position, tick, newest_in_cell_[cell], cell, false});
   newest_in_cell_[cell] = serial;
   live_cells_.set(cx, cy);
 }
@@ -31,6 +31,7 @@ void PheromoneField::expire(int64_t tick) {
   while (first_live_ < markers_.size() &&
          tick - markers_[first_live_].birth_tick >= lifetime_ticks_) {
     const int cell = markers_[first_live_].cell;
+    tombstones_ -= markers_[first_live_].refreshed;
     if (newest_in_cell_[cell] == base_serial_ + static_cast<int64_t>(first_live_)) {
       live_cells_.clear(cell % grid_.dim(), cell / grid_.dim());  // its newest marker is gone
     }
@@ -43,7 +44,30 @@ void PheromoneField::expire(int64_t tick) {
   }
 }
 
+int PheromoneField::refresh_within(Vec2 p, double radius, int64_t tick) {
+  if (size() == tombstones_) return 0;
+  const double r2 = radius * radius;
+  const int64_t oldest_live = base_serial_ + static_cast<int64_t>(first_live_);
+  refreshed_scratch_.clear();
+  live_cells_.find_set(grid_.cells_near(p, radius), [&](int cell) {
+    for (int64_t s = newest_in_cell_[cell]; s >= oldest_live;) {
+      Marker& m = at_serial(s);
+      // A marker laid or refreshed this tick already has weight 1.
+      if (!m.refreshed && m.birth_tick != tick && distance2(m.position, p) <= r2) {
+        m.refreshed = true;
+        ++tombstones_;
+        refreshed_scratch_.push_back(m.position);
+      }
+      s = m.older_in_cell;
+    }
+    return false;  // visit every cell
+  });
+  for (const Vec2 q : refreshed_scratch_) lay(q, tick);
+  return static_cast<int>(refreshed_scratch_.size());
+}
+
 double PheromoneField::weight(std::size_t k, int64_t tick) const {
+  if (!alive(k)) return 0.0;
   return std::exp(-decay_per_tick_ * static_cast<double>(tick - birth_tick(k)));
 }
 
@@ -52,7 +76,8 @@ bool PheromoneField::any_within(Vec2 p, double radius, int64_t* hint) const {
   const double r2 = radius * radius;
   const int64_t oldest_live = base_serial_ + static_cast<int64_t>(first_live_);
   auto near = [&](int64_t s) {
-    return distance2(markers_[static_cast<std::size_t>(s - base_serial_)].position, p) <= r2;
+    const Marker& m = at_serial(s);
+    return !m.refreshed && distance2(m.position, p) <= r2;
   };
   if (hint && *hint >= oldest_live && near(*hint)) return true;
   return live_cells_.find_set(grid_.cells_near(p, radius), [&](int cell) {
@@ -61,7 +86,7 @@ bool PheromoneField::any_within(Vec2 p, double radius, int64_t* hint) const {
         if (hint) *hint = s;
         return true;
       }
-      s = markers_[static_cast<std::size_t>(s - base_serial_)].older_in_cell;
+      s = at_serial(s).older_in_cell;
     }
     return false;
   });

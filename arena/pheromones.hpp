@@ -3,7 +3,9 @@
 // which vanish once the weight falls to the minimum. All markers of a field share one decay
 // rate, so they expire in the order they were laid: the field is a queue, and each grid cell
 // links its markers newest first, so a look-up stops at the first expired one. A cell whose
-// newest marker expires is empty, and look-ups skip it.
+// newest marker expires is empty, and look-ups skip it. Refreshing a marker (reinforcement)
+// keeps that order: the marker is laid anew at the back of the queue and its old entry stays
+// behind as a tombstone (weight 0, never found) until it reaches the front.
 #include <cstdint>
 #include <vector>
 
@@ -18,6 +20,8 @@ class PheromoneField {
   PheromoneField(double arena_half_m, double decay_per_s, double min_weight, int ticks_per_second);
 
   void lay(Vec2 position, int64_t tick);
+  // Resets every live marker within `radius` of p to weight 1 at `tick`; returns how many.
+  int refresh_within(Vec2 p, double radius, int64_t tick);
   // Drops the markers whose weight at `tick` is at most the minimum weight.
   void expire(int64_t tick);
   // Whether a live marker lies within `radius` of p. `hint`, if given, holds the serial of a
@@ -26,8 +30,11 @@ class PheromoneField {
   // same with or without it.
   bool any_within(Vec2 p, double radius, int64_t* hint = nullptr) const;
 
-  // The live markers, oldest first: index k in [0, size()).
+  // The markers not yet expired, oldest first: index k in [0, size()). Refreshed markers leave
+  // tombstones among them (alive(k) false, weight 0); live_count() counts the others.
   std::size_t size() const { return markers_.size() - first_live_; }
+  std::size_t live_count() const { return size() - tombstones_; }
+  bool alive(std::size_t k) const { return !markers_[first_live_ + k].refreshed; }
   Vec2 position(std::size_t k) const { return markers_[first_live_ + k].position; }
   int64_t birth_tick(std::size_t k) const { return markers_[first_live_ + k].birth_tick; }
   double weight(std::size_t k, int64_t tick) const;
@@ -44,7 +51,12 @@ class PheromoneField {
     int64_t birth_tick;
     int64_t older_in_cell;  // serial of the next older marker in the same cell, or -1
     int cell;
+    bool refreshed;  // a tombstone: laid anew later in the queue
   };
+  Marker& at_serial(int64_t s) { return markers_[static_cast<std::size_t>(s - base_serial_)]; }
+  const Marker& at_serial(int64_t s) const {
+    return markers_[static_cast<std::size_t>(s - base_serial_)];
+  }
   GridGeometry grid_;
   std::vector<int64_t> newest_in_cell_;
   CellBits live_cells_;  // cells holding a live marker: look-ups skip the others
@@ -53,6 +65,8 @@ class PheromoneField {
   std::vector<Marker> markers_;
   std::size_t first_live_ = 0;
   int64_t base_serial_ = 0;  // serial of markers_[0]
+  std::size_t tombstones_ = 0;  // among the markers from first_live_ on
+  std::vector<Vec2> refreshed_scratch_;
   double decay_per_tick_ = 0.0;
   int64_t lifetime_ticks_ = INT64_MAX;
 };

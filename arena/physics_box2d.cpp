@@ -1,7 +1,10 @@
-// The Box2D 2.4 engine: the high-fidelity reference. Robots are dynamic discs in a top-down
-// world with no gravity; walls are static edges. The wheels are velocity control: each tick a
-// robot's body gets the linear velocity of its wheels along its heading (no sideways slip) and
-// the matching angular velocity, then Box2D resolves the contacts.
+// The Box2D 2.4 engine: the high-fidelity reference, modelled on ARGoS's dynamics2d foot-bot.
+// Robots are dynamic discs (with friction between them) in a top-down world with no gravity;
+// walls are static edges. Each robot is tied to a kinematic control body by a friction joint of
+// limited force and torque: each tick the control body gets the velocity of the robot's wheels
+// (along the chord of the exact differential-drive arc, and the turn rate), and the joint pulls
+// the robot toward it with at most the motors' force. A stopped robot's control body stands
+// still, so the joint holds it against a push up to that force: robots cannot shove each other.
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -33,10 +36,11 @@ class Box2dEngine final : public PhysicsEngine {
     disc.m_radius = static_cast<float>(c.robot_radius_m);
     b2FixtureDef fixture;
     fixture.shape = &disc;
-    fixture.density = 1.0f;
-    fixture.friction = 0.0f;
+    fixture.density = static_cast<float>(c.robot_mass_kg / (kPi * c.robot_radius_m * c.robot_radius_m));
+    fixture.friction = static_cast<float>(c.box2d_friction);
     fixture.restitution = 0.0f;
     bodies_.reserve(initial.size());
+    controls_.reserve(initial.size());
     for (const RobotPose& p : initial) {
       b2BodyDef def;
       def.type = b2_dynamicBody;
@@ -46,6 +50,14 @@ class Box2dEngine final : public PhysicsEngine {
       b2Body* body = world_.CreateBody(&def);
       body->CreateFixture(&fixture);
       bodies_.push_back(body);
+      def.type = b2_kinematicBody;  // no fixture: it touches nothing
+      b2Body* control = world_.CreateBody(&def);
+      controls_.push_back(control);
+      b2FrictionJointDef joint;
+      joint.Initialize(control, body, body->GetPosition());
+      joint.maxForce = static_cast<float>(c.box2d_max_force_n);
+      joint.maxTorque = static_cast<float>(c.box2d_max_torque_nm);
+      world_.CreateJoint(&joint);
     }
   }
 
@@ -57,8 +69,9 @@ class Box2dEngine final : public PhysicsEngine {
       const RobotPose free = drive(poses[i], wheels[i], separation_, dt_);
       const Vec2 chord = (1.0 / dt_) * (free.position - poses[i].position);
       const double omega = (wheels[i].right_mps - wheels[i].left_mps) / separation_;
-      bodies_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(chord.x), static_cast<float>(chord.y)));
-      bodies_[i]->SetAngularVelocity(static_cast<float>(omega));
+      controls_[i]->SetTransform(bodies_[i]->GetPosition(), bodies_[i]->GetAngle());
+      controls_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(chord.x), static_cast<float>(chord.y)));
+      controls_[i]->SetAngularVelocity(static_cast<float>(omega));
     }
     world_.Step(static_cast<float>(dt_), velocity_iterations_, position_iterations_);
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
@@ -79,6 +92,7 @@ class Box2dEngine final : public PhysicsEngine {
  private:
   b2World world_;
   std::vector<b2Body*> bodies_;
+  std::vector<b2Body*> controls_;  // each robot's kinematic control body
   double separation_;
   double dt_;
   float wall_;

@@ -1,6 +1,10 @@
 // The kinematic engine: exact differential-drive integration, then contacts resolved as
-// positional corrections (robots are discs that push each other apart equally, walls clamp).
-// Cost is linear in the number of robots: neighbours come from a uniform grid.
+// positional corrections, walls clamping. Under the `motor` rule (SPEC 1) robots are held by
+// their motors: a move into contact is cut back along the line of centres by the robot(s) that
+// moved toward the other this tick, in proportion to how far each did, and the tangential part
+// of a move (sliding past) is kept; nobody is ever displaced. Under `shove` every overlap is
+// split equally (the first SPEC's rule). Cost is linear in the number of robots: neighbours
+// come from a uniform grid.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -21,17 +25,24 @@ class KinematicEngine final : public PhysicsEngine {
         wall_(c.arena_half_m - c.robot_radius_m),
         separation_(c.wheel_separation_m),
         dt_(c.dt_s()),
-        reach_(contact_reach_m(c)) {}
+        reach_(contact_reach_m(c)),
+        rule_(c.contacts) {}
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
             const NeighbourLists& near) override {
     if (near.half_width() < reach_)
       throw std::logic_error("neighbour lists too short for contacts");
+    start_.resize(poses.size());
     for (std::size_t i = 0; i < poses.size(); ++i) {
+      start_[i] = poses[i].position;
       poses[i] = drive(poses[i], wheels[i], separation_, dt_);
       clamp_to_walls(poses[i].position);
     }
     find_contacts(poses, near);
+    if (rule_ == ContactRule::motor) {
+      hold_contacts(poses, near);
+      return;
+    }
     // A robot moves at most a few millimetres a tick, so contacts are shallow: a few relaxation
     // passes over this tick's contacts settle even a crowd at the nest. A contact that a push
     // creates is found next tick. A pair pushed exactly apart is often left a rounding error
@@ -92,12 +103,84 @@ class KinematicEngine final : public PhysicsEngine {
     return moved;
   }
 
+  // Motor-held contacts. Each pass cuts every overlapping pair back to touching, shared by how
+  // far each robot has moved toward the other this tick (its displacement from the start of
+  // the tick, along the current line of centres); a robot that did not move toward the other
+  // takes none of it. Where a crowd's cuts disagree and overlaps remain after the passes, the
+  // robots involved keep their start positions (which did not overlap): nothing ever overlaps
+  // by more than kSlop after a tick.
+  void hold_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near) {
+    const double contact = 2 * radius_;
+    constexpr int kPasses = 12;
+    for (int pass = 0; pass < kPasses; ++pass) {
+      bool cut = false;
+      for (const auto& [i, j] : contacts_) {
+        Vec2& pi = poses[i].position;
+        Vec2& pj = poses[j].position;
+        const Vec2 d = pj - pi;
+        const double dist = std::sqrt(d.norm2());
+        if (dist >= contact - kSlop) continue;
+        // Coincident centres: cut back along the line the two started on.
+        const Vec2 n = dist > 1e-12 ? (1.0 / dist) * d : unit_or_x(start_[j] - start_[i]);
+        const double toward_i = std::max(0.0, (pi - start_[i]).dot(n));
+        const double toward_j = std::max(0.0, -(pj - start_[j]).dot(n));
+        const double toward = toward_i + toward_j;
+        if (!(toward > 0.0)) continue;  // neither moved toward the other: left to the fallback
+        const double depth = contact - dist;
+        const double cut_i = depth * (toward_i / toward);
+        pi = pi - cut_i * n;
+        pj = pj + (depth - cut_i) * n;
+        clamp_to_walls(pi);
+        clamp_to_walls(pj);
+        cut = true;
+      }
+      if (!cut) break;
+    }
+    const double limit = contact - kSlop;
+    for (const auto& [i, j] : contacts_) {
+      if (distance2(poses[i].position, poses[j].position) < limit * limit) {
+        keep_start_where_overlapping(poses, near);
+        return;
+      }
+    }
+  }
+
+  void keep_start_where_overlapping(std::vector<RobotPose>& poses, const NeighbourLists& near) {
+    const double limit = 2 * radius_ - kSlop;
+    for (bool reverted = true; reverted;) {
+      reverted = false;
+      for (std::size_t i = 0; i < poses.size(); ++i) {
+        for (const int j : near.of(i)) {
+          if (static_cast<std::size_t>(j) <= i ||
+              distance2(poses[i].position, poses[j].position) >= limit * limit) {
+            continue;
+          }
+          for (const std::size_t k : {i, static_cast<std::size_t>(j)}) {
+            if (!same_bits(poses[k].position, start_[k])) {
+              poses[k].position = start_[k];  // the heading keeps its turn: no centre moves
+              reverted = true;
+            }
+          }
+        }
+      }
+    }
+  }
+
+  static Vec2 unit_or_x(Vec2 d) {
+    const double n = std::sqrt(d.norm2());
+    return n > 1e-12 ? (1.0 / n) * d : Vec2{1.0, 0.0};
+  }
+
   static bool same_bits(Vec2 a, Vec2 b) {
     return std::bit_cast<uint64_t>(a.x) == std::bit_cast<uint64_t>(b.x) &&
            std::bit_cast<uint64_t>(a.y) == std::bit_cast<uint64_t>(b.y);
   }
 
+  static constexpr double kSlop = 1e-9;  // an overlap below this is touching (rounding)
+
   double radius_, wall_, separation_, dt_, reach_;
+  ContactRule rule_;
+  std::vector<Vec2> start_;
   std::vector<std::pair<int, int>> contacts_;
 };
 

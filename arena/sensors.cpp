@@ -2,6 +2,8 @@
 // pheromone here and the bias, plus the localisation CPFA and DDSA assume.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
 #include "arena/world.hpp"
 
@@ -9,6 +11,15 @@ namespace forage {
 namespace {
 
 constexpr double kEyeOffsets[4] = {0.0, 0.5 * kPi, kPi, -0.5 * kPi};  // front, left, back, right
+
+// The proximity rays' directions in the robot's frame: ray k at 15 k degrees, counterclockwise.
+struct Rays {
+  Vec2 dir[kProximityRays];
+  Rays() {
+    for (int k = 0; k < kProximityRays; ++k) dir[k] = unit(2 * kPi * k / kProximityRays);
+  }
+};
+const Rays kRays;
 
 float pm1(bool b) {
   return b ? 1.0f : -1.0f;
@@ -63,6 +74,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
         sense_range<false>(static_cast<int>(i), o);
       }
     }
+    if (sensors & kSenseProximity) sense_proximity(static_cast<int>(i), o);
     if (sensors & kSenseCompass) {
       const double s = pose.facing.y, co = pose.facing.x;
       o.inputs[kInCompassNorth] = static_cast<float>(std::max(0.0, s));
@@ -73,7 +85,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     if (sensors & kSenseHolding) o.inputs[kInHolding] = pm1(o.holding);
     if (sensors & kSenseSeedHere) {
       o.inputs[kInSeedHere] = pm1(!known_no_seed_within_reach(static_cast<int>(i)) &&
-                                  any_seed_on_ground_within(pose.position, c.pickup_radius_m));
+                                  any_seed_on_ground_within(pose.position, sensing_.radius_m));
     }
     if (sensors & kSensePheromone) {
       o.inputs[kInPheromoneHere] =
@@ -158,6 +170,67 @@ void World::sense_range(int i, RobotObservation& o) const {
   }
   for (int s = 0; sectors && s < 4; ++s) {
     o.inputs[kInRangeFront + s] = static_cast<float>(gap[s] < reach ? 1.0 - gap[s] / reach : 0.0);
+  }
+}
+
+}  // namespace forage
+
+namespace forage {
+
+// Each ray starts at the body's surface and sees up to range_reach_m beyond it: a robot where
+// the ray meets its disc, a wall where the ray crosses it. A ray reads 1 - gap / reach for the
+// nearest thing it meets, 0 for nothing.
+void World::sense_proximity(int i, RobotObservation& o) const {
+  const WorldConfig& c = *config_;
+  const double r = c.robot_radius_m, reach = c.range_reach_m;
+  const RobotPose& pose = poses_[i];
+  const Vec2 f = pose.facing;
+  double robot_gap[kProximityRays], wall_gap[kProximityRays];
+  std::fill(std::begin(robot_gap), std::end(robot_gap), reach);
+  std::fill(std::begin(wall_gap), std::end(wall_gap), reach);
+  const double seen = c.range_sight_m();
+  bool any = false;
+  for (const int j : near_.of(static_cast<std::size_t>(i))) {
+    const Vec2 d = poses_[j].position - pose.position;
+    if (d.norm2() >= seen * seen) continue;
+    const Vec2 rel{d.x * f.x + d.y * f.y, f.x * d.y - f.y * d.x};  // ahead, to the left
+    for (int k = 0; k < kProximityRays; ++k) {
+      const Vec2 u = kRays.dir[k];
+      const double along = u.dot(rel), across = u.x * rel.y - u.y * rel.x;
+      if (along <= 0 || std::abs(across) >= r) continue;
+      const double gap = along - std::sqrt(r * r - across * across) - r;
+      if (gap < robot_gap[k]) {
+        robot_gap[k] = std::max(0.0, gap);
+        any = true;
+      }
+    }
+  }
+  const double h = c.arena_half_m, far = h - r - reach;
+  const Vec2 p = pose.position;
+  if (std::abs(p.x) > far || std::abs(p.y) > far) {
+    for (int k = 0; k < kProximityRays; ++k) {
+      const Vec2 u = kRays.dir[k];
+      const Vec2 w{f.x * u.x - f.y * u.y, f.x * u.y + f.y * u.x};  // the ray in the world frame
+      double t = std::numeric_limits<double>::infinity();
+      if (w.x > 0) t = std::min(t, (h - p.x) / w.x);
+      if (w.x < 0) t = std::min(t, (-h - p.x) / w.x);
+      if (w.y > 0) t = std::min(t, (h - p.y) / w.y);
+      if (w.y < 0) t = std::min(t, (-h - p.y) / w.y);
+      if (t - r < wall_gap[k]) {
+        wall_gap[k] = std::max(0.0, t - r);
+        any = true;
+      }
+    }
+  }
+  o.proximity_resultant = o.proximity_robots = {0.0, 0.0};
+  if (!any) return;
+  for (int k = 0; k < kProximityRays; ++k) {
+    const Vec2 u = kRays.dir[k];
+    const double gap = std::min(robot_gap[k], wall_gap[k]);
+    if (gap < reach) o.proximity_resultant = o.proximity_resultant + (1.0 - gap / reach) * u;
+    if (robot_gap[k] < reach) {
+      o.proximity_robots = o.proximity_robots + (1.0 - robot_gap[k] / reach) * u;
+    }
   }
 }
 

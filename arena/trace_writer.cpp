@@ -59,7 +59,9 @@ Json header_json(const World& w, const TraceInfo& info) {
           {"light_height_m", c.light_height_m},
           {"robot_radius_m", c.robot_radius_m},
           {"seed_radius_m", c.seed_radius_m},
-          {"pickup_radius_m", c.pickup_radius_m},
+          {"pickup_radius_m", w.seed_sensing().radius_m},
+          {"rules", pickup_rules_name(c.rules)},
+          {"contacts", contact_rule_name(c.contacts)},
           {"pheromone_decay_per_s", info.pheromone_decay_per_s},
           {"pheromone_min_weight", c.pheromone_min_weight},
           {"seeds", seeds}};
@@ -200,7 +202,7 @@ void TraceWriter::write_second(const World& world) {
                        {"pickups", world.pickups()},
                        {"deliveries", world.deliveries()},
                        {"carried", world.carried_count()},
-                       {"pheromones", static_cast<int64_t>(world.pheromones().size())},
+                       {"pheromones", static_cast<int64_t>(world.pheromones().live_count())},
                        {"fitness", world.fitness()}}
                       .dump());
 }

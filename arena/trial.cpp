@@ -49,6 +49,7 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
     ws.trial_seed = t.seed;
     ws.physics = setup.physics;
     ws.pheromone_decay_per_s = algorithm.pheromone_decay_per_s(config);
+    ws.sensing = seed_sensing_for(algorithm, config);
     worlds.push_back(std::make_unique<World>(ws));
     views.push_back(worlds.back().get());
     contexts.push_back({t.seed, robots, worlds.back().get()});

@@ -9,7 +9,28 @@
 
 namespace forage {
 
+namespace {
+
+std::vector<RobotPose> place_on_grid(const WorldConfig& c, int robots) {
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(robots))));
+  const int rows = (robots + columns - 1) / columns;
+  const double g = c.start_grid_spacing_m;
+  const double x0 = -0.5 * (columns - 1) * g, y0 = 0.5 * (rows - 1) * g;
+  if (-x0 + c.robot_radius_m > c.arena_half_m || y0 + c.robot_radius_m > c.arena_half_m) {
+    fail("{} robots on a {} m grid do not fit in the arena (arena_half_m = {})", robots, g,
+         c.arena_half_m);
+  }
+  std::vector<RobotPose> poses;
+  for (int i = 0; i < robots; ++i) {
+    poses.push_back(RobotPose::at({x0 + (i % columns) * g, y0 - (i / columns) * g}, 0.0));
+  }
+  return poses;
+}
+
+}  // namespace
+
 std::vector<RobotPose> place_robots(const WorldConfig& c, int robots, Rng& rng) {
+  if (c.start == StartLayout::grid) return place_on_grid(c, robots);
   const double r = c.robot_radius_m;
   // Random sequential placement jams near half coverage; keep the swarm below a third.
   const double needed = 0.5 * std::sqrt(robots * kPi * r * r / (1.0 / 3.0));
@@ -44,6 +65,7 @@ std::vector<RobotPose> place_robots(const WorldConfig& c, int robots, Rng& rng) 
 World::World(const WorldSetup& s)
     : config_(s.config),
       distribution_(s.distribution),
+      sensing_(s.sensing),
       pheromones_(s.config->arena_half_m, s.pheromone_decay_per_s, s.config->pheromone_min_weight,
                   s.config->ticks_per_second),
       // Cells twice the widest query (range sensing, or contacts one step apart), so that a
@@ -53,6 +75,10 @@ World::World(const WorldSetup& s)
                                2 * s.config->robot_radius_m +
                                    2 * s.config->max_wheel_speed_mps * s.config->dt_s())),
       near_half_m_(std::max(s.config->range_sight_m(), contact_reach_m(*s.config))) {
+  if (!(sensing_.radius_m > 0) || sensing_.period_ticks < 1) {
+    fail("seed sensing needs a positive radius and period (got {} m, {} ticks)", sensing_.radius_m,
+         sensing_.period_ticks);
+  }
   if (s.seeds) {
     seeds_ = *s.seeds;
   } else {
@@ -83,27 +109,19 @@ World::World(const WorldSetup& s)
 
 void World::step(std::span<const RobotCommand> commands) {
   const double vmax = config_->max_wheel_speed_mps;
-  const double clearance = config_->pheromone_lay_clearance_m;
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     const RobotCommand& c = commands[i];
     // NaN from a controller must not poison the physics: treat it as "stop".
     auto clamp = [vmax](double v) { return std::isfinite(v) ? std::clamp(v, -vmax, vmax) : 0.0; };
     wheels_[i] = {clamp(c.left_mps), clamp(c.right_mps)};
-    if (c.lay == LayPheromone::here) {
-      if (!pheromones_.any_within(poses_[i].position, clearance, &lay_hint_[i])) {
-        pheromones_.lay(poses_[i].position, tick_);
-        // The robot sits on its new marker: the best hint for its next look-ups.
-        lay_hint_[i] = sense_hint_[i] = pheromones_.laid_total() - 1;
-      }
-    } else if (c.lay == LayPheromone::at_point && std::isfinite(c.pheromone_point.x) &&
-               std::isfinite(c.pheromone_point.y)) {
-      pheromones_.lay(c.pheromone_point, tick_);
-    }
   }
+  lay_pheromones(commands);
+  // Pickup is checked on the ticks of the sensing period, counted on the tick the controllers saw.
+  const bool pickup_tick = tick_ % sensing_.period_ticks == 0;
   physics_->step(poses_, wheels_, near_);
   index_robots();
   ++tick_;
-  pick_up_and_deliver();
+  pick_up_and_deliver(commands, pickup_tick);
   pheromones_.expire(tick_);
 #if !defined(NDEBUG) || defined(FORAGE_CHECK_INVARIANTS)
   if (!conservation_holds()) throw std::logic_error("seed conservation violated");
@@ -124,20 +142,42 @@ void World::index_robots() {
   near_.build(neighbours_, poses_.size(), near_half_m_);
 }
 
-void World::pick_up_and_deliver() {
+void World::lay_pheromones(std::span<const RobotCommand> commands) {
+  const WorldConfig& c = *config_;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    const RobotCommand& command = commands[i];
+    if (command.lay == LayPheromone::here) {
+      const Vec2 p = poses_[i].position;
+      if (c.pheromone_reinforcement) {
+        pheromones_.refresh_within(p, c.pheromone_refresh_radius_m, tick_);
+      }
+      if (!pheromones_.any_within(p, c.pheromone_lay_clearance_m, &lay_hint_[i])) {
+        pheromones_.lay(p, tick_);
+        // The robot sits on its new marker: the best hint for its next look-ups.
+        lay_hint_[i] = sense_hint_[i] = pheromones_.laid_total() - 1;
+      }
+    } else if (command.lay == LayPheromone::at_point && std::isfinite(command.pheromone_point.x) &&
+               std::isfinite(command.pheromone_point.y)) {
+      pheromones_.lay(command.pheromone_point, tick_);
+    }
+  }
+}
+
+void World::pick_up_and_deliver(std::span<const RobotCommand> commands, bool pickup_tick) {
   events_.clear();
-  const double pick2 = config_->pickup_radius_m * config_->pickup_radius_m;
+  const double pick2 = sensing_.radius_m * sensing_.radius_m;
   const double nest2 = config_->nest_radius_m * config_->nest_radius_m;
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     picked_up_[i] = 0;
     delivered_[i] = 0;
     const Vec2 p = poses_[i].position;
     if (carrying_[i] < 0) {
+      if (!pickup_tick || !commands[i].looking) continue;
       if (known_no_seed_within_reach(static_cast<int>(i))) continue;
       // The nearest seed on the ground within reach (lowest index on a tie).
       int best = -1;
       double best_d2 = 0.0;
-      seed_grid_.for_each_near(p, config_->pickup_radius_m, [&](int s) {
+      seed_grid_.for_each_near(p, sensing_.radius_m, [&](int s) {
         if (seed_state_[s] != SeedState::ground) return;
         const double d2 = distance2(p, seeds_[s]);
         if (d2 > pick2) return;
@@ -187,7 +227,7 @@ bool World::found_seed_free_zone(int i) const {
   const Vec2 p = poses_[i].position;
   int& state = seed_free_state_[i];
   if (state > 0 || ++state > 0) {  // invalid now, or its wait is over: try a new point
-    if (!any_seed_on_ground_within(p, config_->pickup_radius_m + kSeedFreeMargin + kSpare)) {
+    if (!any_seed_on_ground_within(p, sensing_.radius_m + kSeedFreeMargin + kSpare)) {
       seed_free_centre_[i] = p;
       state = 1;
       return true;

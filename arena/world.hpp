@@ -24,6 +24,14 @@ struct SeedEvent {
   bool delivery;  // false: pickup
 };
 
+// How robots sense seeds to pick up (SPEC 1): a seed whose centre lies within radius_m of the
+// robot's centre, checked on ticks that are multiples of period_ticks, and only while the robot's
+// command says it is looking.
+struct SeedSensing {
+  double radius_m = 0.09;
+  int period_ticks = 1;
+};
+
 struct WorldSetup {
   const WorldConfig* config = nullptr;
   const Distribution* distribution = nullptr;
@@ -31,6 +39,7 @@ struct WorldSetup {
   uint64_t trial_seed = 0;  // the environment: seed layout and start poses
   PhysicsKind physics = PhysicsKind::kinematic;
   double pheromone_decay_per_s = 0.0382;
+  SeedSensing sensing;  // see seed_sensing_for() in controller.hpp
   // Scripted worlds (tests, hand-made scenes): given seeds and start poses replace the drawn
   // ones. The robot count is then poses->size().
   const std::vector<Vec2>* seeds = nullptr;
@@ -57,6 +66,7 @@ class World {
   const PheromoneField& pheromones() const { return pheromones_; }
 
   const WorldConfig& config() const { return *config_; }
+  const SeedSensing& seed_sensing() const { return sensing_; }
   const Distribution& distribution() const { return *distribution_; }
   int64_t tick() const { return tick_; }
   int robot_count() const { return static_cast<int>(poses_.size()); }
@@ -76,7 +86,8 @@ class World {
   bool conservation_holds() const;
 
  private:
-  void pick_up_and_deliver();
+  void pick_up_and_deliver(std::span<const RobotCommand> commands, bool pickup_tick);
+  void lay_pheromones(std::span<const RobotCommand> commands);
   // Whether no ground seed lies within pickup reach of the robot, as far as its seed-free zone
   // tells: inline while it stays in the zone, which is most ticks.
   bool known_no_seed_within_reach(int robot) const {
@@ -92,10 +103,13 @@ class World {
   template <bool sectors>
   void sense_range(int robot, RobotObservation& o) const;
 
+  void sense_proximity(int robot, RobotObservation& o) const;
+
   static constexpr double kSeedFreeMargin = 0.15;  // how far a robot may move in its zone
 
   const WorldConfig* config_;
   const Distribution* distribution_;
+  SeedSensing sensing_;
   std::vector<Vec2> seeds_;
   std::vector<SeedState> seed_state_;
   StaticGrid seed_grid_;
@@ -133,8 +147,9 @@ class World {
   int64_t last_delivery_tick_ = -1;
 };
 
-// Start poses (SPEC 1): uniform in the start square, not overlapping, random headings. The
-// square grows when the swarm would cover more than a third of it (a large swarm).
+// Start poses (SPEC 1). `square`: uniform in the start square, not overlapping, random headings;
+// the square grows when the swarm would cover more than a third of it (a large swarm). `grid`:
+// rows of ceil(sqrt(robots)) robots start_grid_spacing_m apart, centred on the nest, facing east.
 std::vector<RobotPose> place_robots(const WorldConfig& config, int robots, Rng& rng);
 
 }  // namespace forage

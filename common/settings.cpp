@@ -28,6 +28,18 @@ std::string Settings::take_string(std::string_view key, const std::string& fallb
   return v ? *v : fallback;
 }
 
+int Settings::take_choice(std::string_view key, int fallback,
+                          std::initializer_list<std::string_view> choices) {
+  auto v = take(key);
+  if (!v) return fallback;
+  int k = 0;
+  for (const std::string_view c : choices) {
+    if (*v == c) return k;
+    ++k;
+  }
+  fail("setting {}: unknown value '{}' (expected one of: {})", key, *v, fmt::join(choices, ", "));
+}
+
 double Settings::take_number(std::string_view key, double fallback, double lo, double hi) {
   auto v = take(key);
   if (!v) return fallback;

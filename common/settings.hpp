@@ -2,6 +2,7 @@
 // Named settings handed to an algorithm: from the command line (`--params FILE`,
 // `--genome FILE`, `--set key=value`) or from an experiment file. The algorithm takes the keys
 // it knows, and any key left over is an error, so a typo never passes silently.
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <set>
@@ -19,6 +20,9 @@ class Settings {
 
   std::optional<std::string> take(std::string_view key);
   std::string take_string(std::string_view key, const std::string& fallback);
+  // The index in `choices` of the value (the fallback's if absent); any other value is an error
+  // listing the choices.
+  int take_choice(std::string_view key, int fallback, std::initializer_list<std::string_view> choices);
   double take_number(std::string_view key, double fallback, double lo, double hi);
   int take_int(std::string_view key, int fallback, int lo, int hi);
   bool take_bool(std::string_view key, bool fallback);

@@ -45,6 +45,7 @@ inline std::unique_ptr<World> scripted_world(const WorldConfig& config, std::vec
   s.poses = &pose_store;
   s.physics = physics;
   s.pheromone_decay_per_s = config.pheromone_decay_per_s;
+  s.sensing = {config.pickup_radius_m, 1};
   return std::make_unique<World>(s);
 }
 

@@ -14,6 +14,7 @@ CpfaModel make_cpfa_model(const CpfaParams& params, const CpfaConstants& constan
   m.params = params;
   m.constants = constants;
   m.navigation = navigation_params_for(world);
+  m.navigation.avoidance = constants.avoidance;
   m.decision_period_ticks = std::max(
       1, static_cast<int>(std::lround(world.ticks_per_second / constants.decisions_per_second)));
   m.nest_radius_m = world.nest_radius_m;
@@ -57,16 +58,14 @@ RobotCommand CpfaBrain::step(const RobotObservation& o, const World& world) {
   }
   // The arena picks up and delivers by itself; the brain reacts to what happened last tick.
   if (o.picked_up) start_survey(o, world);
-  if (o.delivered) {
-    decide_in_nest(o, world);
-  } else {
-    advance(o, world);
-  }
+  advance(o, world);
   RobotCommand c = nav_.step(o);
   if (lay_this_tick_) {
     c.lay = LayPheromone::at_point;
     c.pheromone_point = site_;
   }
+  c.looking = m_->constants.look_always || state_ == CpfaState::searching_uninformed ||
+              state_ == CpfaState::searching_informed;
   return c;
 }
 
@@ -108,8 +107,13 @@ void CpfaBrain::advance(const RobotObservation& o, const World& world) {
       }
       break;
     case CpfaState::returning:
-      // A robot holding a seed decides when it delivers; one that gave up, on entering the nest.
-      if (!o.holding && o.position.norm() <= m_->nest_radius_m) decide_in_nest(o, world);
+      // Once the seed is home (it is delivered on entering the nest), or with nothing to bring:
+      // on at the centre, or at the rim (return_to).
+      if (o.holding) break;
+      if (m_->constants.return_to == ReturnTo::centre ? nav_.arrived()
+                                                      : o.position.norm() <= m_->nest_radius_m) {
+        decide_in_nest(o, world);
+      }
       break;
   }
 }

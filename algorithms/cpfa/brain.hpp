@@ -2,7 +2,8 @@
 // One CPFA robot (SPEC 3): a state machine over the shared Navigator. The brain runs every tick;
 // the probabilistic choice of departing robots (p_s) is taken at the decision ticks (twice per
 // simulated second), and the walk takes its next step whenever the previous one is complete
-// (a straight step is one decision period of driving).
+// (a straight step is one decision period of driving). It looks for seeds only while
+// searching, and a returning robot drives on to the nest centre before it decides.
 #include <cstdint>
 #include <string_view>
 
@@ -18,6 +19,10 @@ struct CpfaConstants {
   double search_step_m = 0.08;
   double site_radius_m = 0.283;  // the seeds counted around a pickup
   double decisions_per_second = 2.0;
+  double original_pickup_radius_m = 0.13;  // CPFA-ARGoS's, checked at each decision (rules = originals)
+  ReturnTo return_to = ReturnTo::centre;
+  bool look_always = false;  // look for seeds in every state (the first SPEC's rule)
+  Avoidance avoidance = Avoidance::rays;
 };
 
 // Everything a brain reads; one per configured algorithm, shared by all its robots.

@@ -13,6 +13,9 @@ struct SpiralSpec {
   double gap_m = 0.16;       // g: the distance between neighbouring rings (of any robots)
   double area_half_m = 4.9;  // the foraging area is the square +/- area_half_m
   int max_circuits = 0;      // 0: until the robot's rings leave the area
+  // Waypoints outside the area: left out (false), or moved onto its edge (true: the IROS 2016
+  // code's robots then run along the walls; consecutive repeats are merged).
+  bool clamp_outside = false;
 };
 
 // The nest centre (the origin), then circuits j = 0, 1, ... of four legs (north, east, south,
@@ -20,8 +23,9 @@ struct SpiralSpec {
 //   n_north(0) = n_east(0) = i,  n_north(j) = n_east(j) = 2i + (2j - 1) N  (j >= 1),
 //   n_south(j) = n_west(j) = 2i + 2jN,
 // so circuit j closes the ring of half-width (i + jN) g. Waypoints outside the area are left
-// out while the geometry carries on, and the plan ends before the first circuit with no
-// waypoint inside (or after max_circuits). Invalid arguments are a UserError.
+// out (or clamped onto its edge) while the geometry carries on, and the plan ends before the
+// first circuit with no waypoint inside (or after max_circuits). Invalid arguments are a
+// UserError.
 std::vector<Vec2> plan_spiral(const SpiralSpec& spec);
 
 }  // namespace forage

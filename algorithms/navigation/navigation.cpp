@@ -1,7 +1,9 @@
 #include "algorithms/navigation/navigation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
 
 namespace forage {
 
@@ -10,7 +12,24 @@ NavigationParams navigation_params_for(const WorldConfig& world) {
   p.drive_speed_mps = world.max_wheel_speed_mps;
   p.turn_speed_mps = 0.5 * world.max_wheel_speed_mps;
   p.area_half_m = world.arena_half_m - world.robot_radius_m;
+  p.wall_half_m = world.arena_half_m;
+  p.avoid_drive_ticks = std::max(
+      1, static_cast<int>(std::ceil(p.avoid_distance_m / (p.drive_speed_mps * world.dt_s()) - 1e-9)));
+  p.wall_reach_m = world.robot_radius_m + world.range_reach_m;
   return p;
+}
+
+unsigned navigation_sensors(const NavigationParams& params) {
+  return params.avoidance == Avoidance::rays ? kSenseProximity : kSenseObstacle;
+}
+
+void take_navigation_settings(Settings& settings, NavigationParams& params) {
+  params.avoidance = static_cast<Avoidance>(
+      settings.take_choice("avoidance", static_cast<int>(params.avoidance), {"rays", "nearest"}));
+}
+
+ReturnTo take_return_to(Settings& settings) {
+  return static_cast<ReturnTo>(settings.take_choice("return_to", 0, {"centre", "rim"}));
 }
 
 Navigator::Navigator(const NavigationParams& params)
@@ -48,12 +67,20 @@ RobotCommand Navigator::turn_toward(double heading_error) const {
   return {-s, s, LayPheromone::no, {}};
 }
 
-// `limit2`: the squared distance within which an obstacle ahead is in the way.
+Vec2 Navigator::resultant_for_target(const RobotObservation& o) const {
+  const double edge = p_->wall_half_m - p_->wall_reach_m;
+  const bool next_to_wall = mode_ == Mode::go && (std::abs(target_.x) > edge || std::abs(target_.y) > edge);
+  return next_to_wall ? o.proximity_robots : o.proximity_resultant;
+}
+
+// `limit2` (nearest-obstacle avoidance): the squared distance within which an obstacle ahead
+// is in the way.
 bool Navigator::obstacle_in_the_way(const RobotObservation& o, double limit2) const {
+  // Within the avoidance angle of straight ahead (directions are in the robot's frame).
+  auto ahead = [this](Vec2 d) { return d.x > 0 && std::abs(d.y) < tan_avoid_ * d.x; };
+  if (p_->avoidance == Avoidance::rays) return ahead(resultant_for_target(o));
   if (!std::isfinite(o.obstacle_gap_m)) return false;
-  // Within the avoidance angle of straight ahead (the direction is in the robot's frame).
-  const Vec2 d = o.obstacle_direction;
-  if (!(d.x > 0 && std::abs(d.y) < tan_avoid_ * d.x)) return false;
+  if (!ahead(o.obstacle_direction)) return false;
   return o.obstacle_gap_m * o.obstacle_gap_m < limit2;
 }
 
@@ -71,8 +98,11 @@ RobotCommand Navigator::head_for_target(const RobotObservation& o, Vec2 d) {
 }
 
 RobotCommand Navigator::start_avoiding(const RobotObservation& o) {
-  // Turn away: 37.5 degrees plus the obstacle's bearing, to the side away from it.
-  const double b = o.obstacle_bearing_rad();
+  // Turn away: 37.5 degrees plus the obstacle's (or the resultant's) bearing, to the side away
+  // from it.
+  const Vec2 d =
+      p_->avoidance == Avoidance::rays ? resultant_for_target(o) : o.obstacle_direction;
+  const double b = std::atan2(d.y, d.x);
   const double away = b >= 0 ? -(p_->avoid_angle_rad + b) : (p_->avoid_angle_rad - b);
   heading_goal_ = wrap_angle(o.heading_rad + away);
   mode_ = Mode::avoid_turn;
@@ -97,13 +127,17 @@ RobotCommand Navigator::step(const RobotObservation& o) {
       if (std::abs(e) > p_->heading_tolerance_rad) return turn_toward(e);
       mode_ = Mode::avoid_drive;
       avoid_start_ = o.position;
+      avoid_ticks_left_ = p_->avoid_drive_ticks;
       [[fallthrough]];
     }
     case Mode::avoid_drive: {
       const double inf = std::numeric_limits<double>::infinity();
       if (obstacle_in_the_way(o, inf)) return start_avoiding(o);
       const double a = p_->avoid_distance_m;
-      if (distance2(o.position, avoid_start_) < a * a) {
+      const bool driving = p_->avoidance == Avoidance::rays
+                               ? avoid_ticks_left_-- > 0
+                               : distance2(o.position, avoid_start_) < a * a;
+      if (driving) {
         return {p_->drive_speed_mps, p_->drive_speed_mps, LayPheromone::no, {}};
       }
       mode_ = Mode::go;
