@@ -136,6 +136,7 @@ void read_world_config(TomlReader& w, WorldConfig& c) {
   w.get("box2d_max_force_n", c.box2d_max_force_n, 0.0, 1e6);
   w.get("box2d_max_torque_nm", c.box2d_max_torque_nm, 0.0, 1e6);
   w.get("box2d_friction", c.box2d_friction, 0.0, 10.0);
+  w.get("box2d_damping_per_s", c.box2d_damping_per_s, 0.0, 1000.0);
   read_distributions(w, c);
   w.finish();
   validate_world_config(c, w.source());

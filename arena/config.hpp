@@ -86,6 +86,10 @@ struct WorldConfig {
   double box2d_max_force_n = 15.0;
   double box2d_max_torque_nm = 150.0;
   double box2d_friction = 0.7;
+  // Rolling resistance (Box2D linear and angular damping, per second). Two equal motors pushing
+  // against each other leave any common velocity a solution; with it the pair settles at rest
+  // (a stall) instead of drifting. At full speed it costs a robot 10 x 1.6 x 0.16 = 2.6 N of its 15.
+  double box2d_damping_per_s = 10.0;
 
   std::vector<Distribution> distributions = standard_distributions();
 

@@ -57,6 +57,7 @@ int PheromoneField::refresh_within(Vec2 p, double radius, int64_t tick) {
         m.refreshed = true;
         ++tombstones_;
         refreshed_scratch_.push_back(m.position);
+        refreshed_serials_.push_back(s);
       }
       s = m.older_in_cell;
     }

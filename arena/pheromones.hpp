@@ -22,6 +22,9 @@ class PheromoneField {
   void lay(Vec2 position, int64_t tick);
   // Resets every live marker within `radius` of p to weight 1 at `tick`; returns how many.
   int refresh_within(Vec2 p, double radius, int64_t tick);
+  // The serials that became tombstones since the last clear_refreshed() (for traces).
+  const std::vector<int64_t>& refreshed_serials() const { return refreshed_serials_; }
+  void clear_refreshed() { refreshed_serials_.clear(); }
   // Drops the markers whose weight at `tick` is at most the minimum weight.
   void expire(int64_t tick);
   // Whether a live marker lies within `radius` of p. `hint`, if given, holds the serial of a
@@ -67,6 +70,7 @@ class PheromoneField {
   int64_t base_serial_ = 0;  // serial of markers_[0]
   std::size_t tombstones_ = 0;  // among the markers from first_live_ on
   std::vector<Vec2> refreshed_scratch_;
+  std::vector<int64_t> refreshed_serials_;
   double decay_per_tick_ = 0.0;
   int64_t lifetime_ticks_ = INT64_MAX;
 };

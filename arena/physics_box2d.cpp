@@ -47,10 +47,12 @@ class Box2dEngine final : public PhysicsEngine {
       def.position.Set(static_cast<float>(p.position.x), static_cast<float>(p.position.y));
       def.angle = static_cast<float>(p.heading_rad);
       def.fixedRotation = false;
+      def.linearDamping = def.angularDamping = static_cast<float>(c.box2d_damping_per_s);
       b2Body* body = world_.CreateBody(&def);
       body->CreateFixture(&fixture);
       bodies_.push_back(body);
       def.type = b2_kinematicBody;  // no fixture: it touches nothing
+      def.linearDamping = def.angularDamping = 0.0f;
       b2Body* control = world_.CreateBody(&def);
       controls_.push_back(control);
       b2FrictionJointDef joint;

@@ -108,10 +108,12 @@ class KinematicEngine final : public PhysicsEngine {
   // the tick, along the current line of centres); a robot that did not move toward the other
   // takes none of it. Where a crowd's cuts disagree and overlaps remain after the passes, the
   // robots involved keep their start positions (which did not overlap): nothing ever overlaps
-  // by more than kSlop after a tick.
+  // by more than kSlop after a tick. (The contacts left with neither robot moving toward the
+  // other are caught there too.)
   void hold_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near) {
     const double contact = 2 * radius_;
     constexpr int kPasses = 12;
+    bool any_cut = false;
     for (int pass = 0; pass < kPasses; ++pass) {
       bool cut = false;
       for (const auto& [i, j] : contacts_) {
@@ -135,14 +137,10 @@ class KinematicEngine final : public PhysicsEngine {
         cut = true;
       }
       if (!cut) break;
+      any_cut = true;
     }
-    const double limit = contact - kSlop;
-    for (const auto& [i, j] : contacts_) {
-      if (distance2(poses[i].position, poses[j].position) < limit * limit) {
-        keep_start_where_overlapping(poses, near);
-        return;
-      }
-    }
+    // A cut can push a robot into a third one, so every pair is checked, not just contacts_.
+    if (any_cut) keep_start_where_overlapping(poses, near);
   }
 
   void keep_start_where_overlapping(std::vector<RobotPose>& poses, const NeighbourLists& near) {

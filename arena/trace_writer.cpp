@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arena/rules_json.hpp"
 #include "arena/trace.hpp"
 #include "common/error.hpp"
 
@@ -60,8 +61,7 @@ Json header_json(const World& w, const TraceInfo& info) {
           {"robot_radius_m", c.robot_radius_m},
           {"seed_radius_m", c.seed_radius_m},
           {"pickup_radius_m", w.seed_sensing().radius_m},
-          {"rules", pickup_rules_name(c.rules)},
-          {"contacts", contact_rule_name(c.contacts)},
+          {"world_rules", world_rules_json(c)},
           {"pheromone_decay_per_s", info.pheromone_decay_per_s},
           {"pheromone_min_weight", c.pheromone_min_weight},
           {"seeds", seeds}};
@@ -161,6 +161,12 @@ void TraceWriter::write_seed_events(const World& world) {
 
 void TraceWriter::write_pheromones(const World& world) {
   const PheromoneField& field = world.pheromones();
+  if (!field.refreshed_serials().empty()) {
+    out_.write_line(Json{{"type", "refreshed"},
+                         {"tick", world.tick()},
+                         {"serials", field.refreshed_serials()}}
+                        .dump());
+  }
   const int64_t oldest_live = field.size() > 0 ? field.serial(0) : field.laid_total();
   // A marker laid and expired within one step (a lifetime under a tick) is never seen alive:
   // its serial is skipped by "laid" and covered by "expired".

@@ -22,7 +22,8 @@ void run_ticks(benchmark::State& state, const WorldConfig& config, double min_wh
                    robots,
                    1,
                    PhysicsKind::kinematic,
-                   config.pheromone_decay_per_s};
+                   config.pheromone_decay_per_s,
+                   {config.pickup_radius_m, 1}};
   World world(setup);
   std::vector<RobotObservation> obs(robots);
   std::vector<RobotCommand> cmd(robots);

@@ -129,9 +129,9 @@ TEST(Box2dContacts, AStoppedRobotHoldsAgainstAPush) {
   auto w = scripted_world(c, {}, {RobotPose::at({1.0, 0.0}, 0.0), RobotPose::at(parked, 0.5)},
                           PhysicsKind::box2d);
   for (int t = 0; t < 16 * 10; ++t) w->step(std::vector{kForward, kStop});
-  // Equal motors: the push stalls (a few millimetres of Box2D's soft contact at most).
-  EXPECT_LT(distance(w->poses()[1].position, parked), 0.01);
-  EXPECT_LT(w->poses()[0].position.x, parked.x - 0.15);
+  // Equal motors: the push stalls once the impact's momentum is damped (under 2 cm).
+  EXPECT_LT(distance(w->poses()[1].position, parked), 0.02);
+  EXPECT_LT(w->poses()[0].position.x, parked.x - 0.14);
 }
 
 TEST(Box2dContacts, TwoRobotsHeadOnStall) {

@@ -75,9 +75,10 @@ TEST(CpfaPheromoneChoice, ProportionalToWeight) {
 // One robot and one brain, stepped together.
 class ScriptedTrial {
  public:
-  ScriptedTrial(const CpfaParams& params, Distribution layout, uint64_t seed = 7) {
+  ScriptedTrial(const CpfaParams& params, Distribution layout, uint64_t seed = 7,
+                CpfaConstants constants = {}) {
     config_.distributions = {std::move(layout)};
-    model_ = make_cpfa_model(params, {}, config_);
+    model_ = make_cpfa_model(params, constants, config_);
     WorldSetup ws;
     ws.config = &config_;
     ws.distribution = &config_.distributions[0];
@@ -90,7 +91,7 @@ class ScriptedTrial {
 
   void step() {
     RobotObservation o;
-    world_->observe(kSenseObstacle, {&o, 1});
+    world_->observe(navigation_sensors(model_.navigation), {&o, 1});
     last_ = o;
     const RobotCommand c = brain_->step(o, *world_);
     world_->step({&c, 1});
@@ -105,6 +106,12 @@ class ScriptedTrial {
   }
   bool run_until_state(CpfaState s, int max_ticks = 16 * 600) {
     return run_until([&] { return brain_->state() == s; }, max_ticks);
+  }
+  // Runs until the robot delivers, then on until it decides (at the nest centre, SPEC 1).
+  bool run_until_decided_after_delivery(int max_ticks = 16 * 240) {
+    if (!run_until([&] { return last_.delivered; }, max_ticks)) return false;
+    if (brain_->state() != CpfaState::returning) return false;  // decided at the rim
+    return run_until([&] { return brain_->state() != CpfaState::returning; }, 16 * 30);
   }
 
   const World& world() const { return *world_; }
@@ -203,7 +210,8 @@ TEST(CpfaStates, SiteFidelityTakesTheRobotBackToSearchInformed) {
   ScriptedTrial t(forcing(1.0, 0.0, 0.0, 20), dense_seeds());
   ASSERT_TRUE(t.run_until_state(CpfaState::surveying, 16 * 120));
   const Vec2 site = t.brain().site();
-  ASSERT_TRUE(t.run_until([&] { return t.last_observation().delivered; }, 16 * 120));
+  ASSERT_TRUE(t.run_until_decided_after_delivery());
+  EXPECT_LE(t.position().norm(), 0.05 + 0.011) << "decided before reaching the nest centre";
   EXPECT_EQ(t.brain().state(), CpfaState::departing_to_site);
   EXPECT_EQ(t.brain().target(), site);
   EXPECT_EQ(t.world().pheromones().laid_total(), 0);  // lambda_lp = 20: P(c; 20) ~ 0
@@ -222,7 +230,7 @@ TEST(CpfaStates, LaysAPheromoneAtTheSiteAndFollowsOne) {
   ScriptedTrial t(forcing(1.0, 0.0, 20, 0.0), dense_seeds());
   ASSERT_TRUE(t.run_until_state(CpfaState::surveying, 16 * 120));
   const Vec2 site = t.brain().site();
-  ASSERT_TRUE(t.run_until([&] { return t.last_observation().delivered; }, 16 * 120));
+  ASSERT_TRUE(t.run_until_decided_after_delivery());
   EXPECT_EQ(t.brain().state(), CpfaState::departing_to_pheromone);
   EXPECT_EQ(t.brain().target(), site);
   ASSERT_EQ(t.world().pheromones().size(), 1u);  // laid by this tick's command
@@ -231,9 +239,63 @@ TEST(CpfaStates, LaysAPheromoneAtTheSiteAndFollowsOne) {
 
 TEST(CpfaStates, WithoutFidelityOrPheromoneADeliveryLeadsToAnUninformedDeparture) {
   ScriptedTrial t(forcing(1.0, 0.0, 20, 20), dense_seeds());
-  ASSERT_TRUE(t.run_until([&] { return t.last_observation().delivered; }, 16 * 240));
+  ASSERT_TRUE(t.run_until_decided_after_delivery());
   EXPECT_EQ(t.brain().state(), CpfaState::departing_uninformed);
   EXPECT_TRUE(on_edge(t.brain().target()));
+}
+
+// The first SPEC's rule (return_to = rim): the decision the moment the seed is delivered.
+TEST(CpfaStates, AtTheRimTheRobotDecidesAsItDelivers) {
+  CpfaConstants rim;
+  rim.return_to = ReturnTo::rim;
+  ScriptedTrial t(forcing(1.0, 0.0, 0.0, 20), dense_seeds(), 7, rim);
+  ASSERT_TRUE(t.run_until([&] { return t.last_observation().delivered; }, 16 * 240));
+  EXPECT_EQ(t.brain().state(), CpfaState::departing_to_site);
+  EXPECT_GT(t.position().norm(), 0.2);
+}
+
+// SPEC 1: CPFA looks for seeds only while searching. With p_s = 0 a robot never searches: it
+// drives edge to edge over a dense field of seeds and picks up none (with look = always, many).
+TEST(CpfaStates, PicksUpOnlyWhileSearching) {
+  ScriptedTrial never(forcing(0.0, 0.0, 20, 20), dense_seeds());
+  for (int k = 0; k < 16 * 120; ++k) never.step();
+  EXPECT_EQ(never.world().pickups(), 0);
+  CpfaConstants always;
+  always.look_always = true;
+  ScriptedTrial looking(forcing(0.0, 0.0, 20, 20), dense_seeds(), 7, always);
+  for (int k = 0; k < 16 * 120; ++k) looking.step();
+  EXPECT_GT(looking.world().pickups(), 0);
+}
+
+// The decisions in the nest against the Poisson CDFs of SPEC 3, at intermediate probabilities:
+// over many robots, the fraction that lays a pheromone (returns to its site) matches the mean
+// of P(c; lambda_lp) (P(c; lambda_sf)) over their counts c, within four binomial deviations. A
+// decision fed the wrong count, or the wrong rate, moves a fraction by more.
+TEST(CpfaStates, NestDecisionsFollowThePoissonCdfs) {
+  const double lambda_sf = 5.0, lambda_lp = 6.0;
+  const int robots = 600;
+  double expect_lay = 0, expect_site = 0, var_lay = 0, var_site = 0;
+  int laid = 0, to_site = 0, n = 0;
+  for (int k = 0; k < robots; ++k) {
+    ScriptedTrial t(forcing(1.0, 0.0, lambda_sf, lambda_lp), dense_seeds(), 1000 + k);
+    if (!t.run_until_state(CpfaState::surveying, 16 * 120)) continue;
+    const int c = t.brain().site_count();
+    if (!t.run_until_decided_after_delivery()) continue;
+    const double p_lay = poisson_cdf(c, lambda_lp), p_site = poisson_cdf(c, lambda_sf);
+    expect_lay += p_lay;
+    expect_site += p_site;
+    var_lay += p_lay * (1 - p_lay);
+    var_site += p_site * (1 - p_site);
+    laid += t.world().pheromones().laid_total() > 0;
+    to_site += t.brain().state() == CpfaState::departing_to_site;
+    ++n;
+  }
+  ASSERT_GT(n, robots * 9 / 10);
+  EXPECT_NEAR(laid, expect_lay, 4 * std::sqrt(var_lay));
+  EXPECT_NEAR(to_site, expect_site, 4 * std::sqrt(var_site));
+  // The test has power: the decisions are neither certain nor impossible here.
+  EXPECT_GT(expect_site, 0.2 * n);
+  EXPECT_LT(expect_site, 0.9 * n);
 }
 
 }  // namespace

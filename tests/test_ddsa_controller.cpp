@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/ddsa/ddsa_brain.hpp"
 #include "algorithms/ddsa/spiral_plan.hpp"
 #include "algorithms/registry.hpp"
 #include "arena/trial.hpp"
@@ -65,60 +66,141 @@ double ring_of(Vec2 p) {
   return std::max(std::abs(p.x), std::abs(p.y));
 }
 
-TEST(DdsaController, LoneRobotDeliversItsSeedAndResumesAtTheSamePathPoint) {
+// A lone robot whose one seed lies a few rings out: where it picked it up and delivered it, and
+// the waypoint it was heading for.
+struct LoneTrip {
   WorldConfig world;
+  std::vector<Vec2> plan;
+  Recorder rec;
+  std::size_t picked = 0, delivered = 0, target = 0;
+  Vec2 pos(std::size_t t) const { return rec.ticks[t].positions[0]; }
+};
+
+void lone_trip(LoneTrip& trip, Settings settings) {
+  WorldConfig& world = trip.world;
   world.end_when_all_delivered = false;
   const Distribution one{"one", {{1, 1}}};
   // A trial whose seed lies a few rings out, beyond the start square (not found on the way in).
   uint64_t seed = 0;
   for (;; ++seed) {
-    WorldSetup ws{&world, &one, 1, seed, PhysicsKind::kinematic, 0.0382};
+    WorldSetup ws{&world, &one, 1, seed, PhysicsKind::kinematic, 0.0382, {}};
     const double r = ring_of(World(ws).seed_positions()[0]);
     if (r > 1.2 && r < 1.6) break;
   }
-  const auto plan = plan_spiral({1, 1, 0.16, 4.9, 0});
-  const Recorder rec = run_one(*ddsa(world), world, one, 1, seed, 14000);
-  const auto& ticks = rec.ticks;
-  auto pos = [&](std::size_t t) { return ticks[t].positions[0]; };
-
-  std::size_t picked = 0;
-  while (picked < ticks.size() && ticks[picked].pickups == 0) ++picked;
-  ASSERT_LT(picked, ticks.size()) << "the seed was never found";
-  std::size_t delivered = picked;
-  while (delivered < ticks.size() && ticks[delivered].deliveries == 0) ++delivered;
-  ASSERT_LT(delivered, ticks.size()) << "the seed was never delivered";
-  EXPECT_LE(pos(delivered).norm(), world.nest_radius_m);
-
+  trip.plan = plan_spiral({1, 1, 0.16, 4.9, 0});
+  trip.rec = run_one(*ddsa(world, settings), world, one, 1, seed, 14000);
+  const auto& ticks = trip.rec.ticks;
+  while (trip.picked < ticks.size() && ticks[trip.picked].pickups == 0) ++trip.picked;
+  ASSERT_LT(trip.picked, ticks.size()) << "the seed was never found";
+  trip.delivered = trip.picked;
+  while (trip.delivered < ticks.size() && ticks[trip.delivered].deliveries == 0) ++trip.delivered;
+  ASSERT_LT(trip.delivered, ticks.size()) << "the seed was never delivered";
+  EXPECT_LE(trip.pos(trip.delivered).norm(), world.nest_radius_m);
   // The waypoint it was heading for: the first one it had not yet come within 0.05 m of.
-  std::size_t target = 0;
-  for (std::size_t t = 0; t < picked; ++t) {
-    while (target < plan.size() && distance(pos(t), plan[target]) <= 0.05) ++target;
+  for (std::size_t t = 0; t < trip.picked; ++t) {
+    while (trip.target < trip.plan.size() && distance(trip.pos(t), trip.plan[trip.target]) <= 0.05) {
+      ++trip.target;
+    }
   }
-  ASSERT_LT(target + 1, plan.size());
-  EXPECT_LE(distance(pos(picked), plan[target]), 0.16 + 0.05 + 1e-9);
-
+  ASSERT_LT(trip.target + 1, trip.plan.size());
+  EXPECT_LE(distance(trip.pos(trip.picked), trip.plan[trip.target]), 0.16 + 0.05 + 1e-9);
   // Straight home: on the line from the pickup point to the nest centre (give or take the
   // 0.1 rad the heading may be off the bearing).
-  for (std::size_t t = picked; t <= delivered; ++t) {
-    EXPECT_LT(distance_to_line(pos(t), pos(picked), {0, 0}), 0.05) << "tick " << t;
+  for (std::size_t t = trip.picked; t <= trip.delivered; ++t) {
+    EXPECT_LT(distance_to_line(trip.pos(t), trip.pos(trip.picked), {0, 0}), 0.05) << "tick " << t;
   }
-  EXPECT_EQ(ticks[picked + 1].states[0], "returning");
-  EXPECT_EQ(ticks[delivered + 1].states[0], "resuming");
+  EXPECT_EQ(ticks[trip.picked + 1].states[0], "returning");
+}
 
+// The rule of the originals (SPEC 4): on to the nest centre, straight back to the pickup point,
+// and the spiral from there.
+TEST(DdsaController, LoneRobotDrivesOnToTheCentreThenBackToThePickupPoint) {
+  LoneTrip trip;
+  ASSERT_NO_FATAL_FAILURE(lone_trip(trip, {}));
+  const auto& ticks = trip.rec.ticks;
+  std::size_t centre = trip.delivered;
+  while (centre < ticks.size() && ticks[centre].states[0] == "returning") ++centre;
+  ASSERT_LT(centre, ticks.size());
+  EXPECT_LE(trip.pos(centre).norm(), 0.05 + 1e-9) << "turned back before the centre";
+  EXPECT_EQ(ticks[centre].states[0], "to pickup");
+  std::size_t back = centre;
+  while (back < ticks.size() && ticks[back].states[0] == "to pickup") ++back;
+  ASSERT_LT(back, ticks.size());
+  EXPECT_LE(distance(trip.pos(back), trip.pos(trip.picked)), 0.05 + 1e-9);
+  for (std::size_t t = centre; t < back; ++t) {
+    EXPECT_LT(distance_to_line(trip.pos(t), {0, 0}, trip.pos(trip.picked)), 0.05) << "tick " << t;
+  }
+  EXPECT_EQ(ticks[back].states[0], "spiral");
+  std::size_t reached = back;
+  while (reached < ticks.size() && distance(trip.pos(reached), trip.plan[trip.target]) > 0.05) {
+    ++reached;
+  }
+  EXPECT_LT(reached, back + 16 * 4) << "did not go on to the waypoint it was heading for";
+}
+
+// The first SPEC's rule (return_to = rim): back at the remembered waypoint from the rim.
+TEST(DdsaController, AtTheRimItTurnsBackAndResumesNearTheWaypoint) {
+  Settings s;
+  s.set("return_to", "rim");
+  LoneTrip trip;
+  ASSERT_NO_FATAL_FAILURE(lone_trip(trip, s));
+  const auto& ticks = trip.rec.ticks;
+  const auto& plan = trip.plan;
+  EXPECT_EQ(ticks[trip.delivered + 1].states[0], "resuming");
   // Back on the spiral once within 0.25 m of that waypoint, then on to the next one.
-  std::size_t resumed = delivered;
+  std::size_t resumed = trip.delivered;
   while (resumed < ticks.size() && ticks[resumed].states[0] != "spiral") ++resumed;
   ASSERT_LT(resumed, ticks.size()) << "never resumed the spiral";
-  const double back = distance(pos(resumed - 1), plan[target]);
+  const double back = distance(trip.pos(resumed - 1), plan[trip.target]);
   EXPECT_LE(back, 0.25);
   EXPECT_GT(back, 0.24);  // it drove straight at it, so it crossed 0.25 m within one tick
-  for (std::size_t t = delivered; t < resumed; ++t) {
-    EXPECT_LT(distance_to_line(pos(t), pos(delivered), plan[target]), 0.05) << "tick " << t;
+  for (std::size_t t = trip.delivered; t < resumed; ++t) {
+    EXPECT_LT(distance_to_line(trip.pos(t), trip.pos(trip.delivered), plan[trip.target]), 0.05)
+        << "tick " << t;
   }
   std::size_t reached = resumed;
-  while (reached < ticks.size() && distance(pos(reached), plan[target + 1]) > 0.05) ++reached;
+  while (reached < ticks.size() && distance(trip.pos(reached), plan[trip.target + 1]) > 0.05) {
+    ++reached;
+  }
   EXPECT_LT(reached, resumed + 16 * 4) << "did not go on to the next waypoint";
   EXPECT_EQ(ticks[reached].states[0], "spiral");
+}
+
+// SPEC 1: DDSA looks for seeds only on its spiral (not on its first trip to the nest centre,
+// not while taking a seed home or driving back to the pickup point); look = always restores the
+// first SPEC's rule.
+TEST(DdsaController, LooksForSeedsOnlyOnItsSpiral) {
+  WorldConfig world;
+  static std::vector<Vec2> no_seeds;
+  static std::vector<RobotPose> poses{RobotPose::at({0.3, 0.0}, kPi)};
+  WorldSetup ws;
+  ws.config = &world;
+  ws.seeds = &no_seeds;
+  ws.poses = &poses;
+  const World w(ws);
+  for (const bool always : {false, true}) {
+    DdsaParams p;
+    p.navigation = navigation_params_for(world);
+    p.look_always = always;
+    DdsaBrain brain(p, TrialContext{1, 1, &w}, 0);
+    RobotObservation o;
+    o.position = {0.3, 0.0};
+    o.heading_rad = kPi;
+    o.facing = unit(kPi);
+    EXPECT_EQ(brain.step(o, w).looking, always) << "on the way to the nest centre";
+    o.position = {0.0, 0.0};
+    EXPECT_TRUE(brain.step(o, w).looking) << "on the spiral";
+    EXPECT_EQ(brain.state_name(), "spiral");
+    o.position = {0.0, 0.1};
+    o.holding = true;
+    EXPECT_EQ(brain.step(o, w).looking, always) << "taking a seed home";
+    EXPECT_EQ(brain.state_name(), "returning");
+    o.holding = false;
+    o.position = {0.0, 0.01};
+    brain.step(o, w);  // arrives at the centre
+    EXPECT_EQ(brain.step(o, w).looking, always) << "back to the pickup point";
+    EXPECT_EQ(brain.state_name(), "to pickup");
+  }
 }
 
 TEST(DdsaController, FollowsItsLegsAtFullSpeed) {

@@ -1,6 +1,9 @@
 // Golden hashes of whole trials (like Box2D's determinism test): a fixed-seed trial of every
 // algorithm in each engine must end in exactly this state. A change to any of them means the
 // simulation changed: if that was intended, update the hash and say why in the commit.
+// Last updated for the corrected SPEC (faithful rules: motor-held contacts, pickup as the
+// controller's rule, return to the nest centre, 24-ray avoidance, pheromone reinforcement) and
+// trials lengthened to 300 s, past a pheromone's lifetime.
 // docs/reproducibility.md lists what may change them (compiler, flags, CPU, engine).
 #include <gtest/gtest.h>
 
@@ -24,6 +27,7 @@ class StateHash : public TrialObserver {
     }
     for (int s = 0; s < w.seed_count(); ++s) mix(static_cast<uint64_t>(w.seed_state(s)));
     for (std::size_t k = 0; k < w.pheromones().size(); ++k) {
+      if (!w.pheromones().alive(k)) continue;
       mix(w.pheromones().position(k).x);
       mix(static_cast<uint64_t>(w.pheromones().birth_tick(k)));
     }
@@ -45,9 +49,11 @@ class StateHash : public TrialObserver {
   uint64_t h_ = 0xcbf29ce484222325ULL;
 };
 
-uint64_t trial_hash(const std::string& algorithm, PhysicsKind physics) {
+// 300 s: longer than a NeatFA pheromone's 181 s lifetime, so expiry (and reinforcement) happen.
+uint64_t trial_hash(const std::string& algorithm, PhysicsKind physics, PickupRules rules) {
   WorldConfig world;
-  world.duration_s = 120;
+  world.duration_s = 300;
+  world.rules = rules;
   Settings s;
   if (algorithm == "neatfa") s.set("synthetic_nodes", "50");
   auto a = make_algorithm(algorithm, s, world);
@@ -60,24 +66,28 @@ uint64_t trial_hash(const std::string& algorithm, PhysicsKind physics) {
 struct Golden {
   const char* algorithm;
   PhysicsKind physics;
+  PickupRules rules;
   uint64_t hash;
 };
 
 TEST(Determinism, GoldenTrialHashes) {
   const Golden golden[] = {
-      {"random", PhysicsKind::kinematic, 0x7da3d63be78b0100ULL},
-      {"random", PhysicsKind::box2d, 0x147f6a29b3a5dccbULL},
-      {"ddsa", PhysicsKind::kinematic, 0x5ed816e7dfcce6bdULL},
-      {"ddsa", PhysicsKind::box2d, 0xf601beb31a9f8e32ULL},
-      {"cpfa", PhysicsKind::kinematic, 0x19375d80063cb5e4ULL},
-      {"cpfa", PhysicsKind::box2d, 0x29b05ab7c00fa33cULL},
-      {"neatfa", PhysicsKind::kinematic, 0x2732430c8c963ba2ULL},
-      {"neatfa", PhysicsKind::box2d, 0x96293cff507e7d8dULL},
+      {"random", PhysicsKind::kinematic, PickupRules::equal, 0x2405f0aa0165546aULL},
+      {"random", PhysicsKind::box2d, PickupRules::equal, 0xbc7eaa26e24bba34ULL},
+      {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 0x26e8a59633d1b437ULL},
+      {"ddsa", PhysicsKind::box2d, PickupRules::equal, 0xa5f4946e8d2351fbULL},
+      {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 0x7aab5cb139c97751ULL},
+      {"cpfa", PhysicsKind::box2d, PickupRules::equal, 0x2c597ab2c3f5e75cULL},
+      {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 0x896c855dbcf25089ULL},
+      {"neatfa", PhysicsKind::box2d, PickupRules::equal, 0x41698e76cfb0a0d9ULL},
+      {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 0x45bcd1d65562e794ULL},
+      {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 0x4d8a8b6f3cec1f96ULL},
   };
   for (const Golden& g : golden) {
-    const uint64_t h = trial_hash(g.algorithm, g.physics);
-    EXPECT_EQ(h, trial_hash(g.algorithm, g.physics)) << g.algorithm << " is not repeatable";
-    EXPECT_EQ(h, g.hash) << g.algorithm << " / " << physics_name(g.physics) << ": 0x" << std::hex << h;
+    const uint64_t h = trial_hash(g.algorithm, g.physics, g.rules);
+    EXPECT_EQ(h, trial_hash(g.algorithm, g.physics, g.rules)) << g.algorithm << " is not repeatable";
+    EXPECT_EQ(h, g.hash) << g.algorithm << " / " << physics_name(g.physics) << " / "
+                         << pickup_rules_name(g.rules) << ": 0x" << std::hex << h;
   }
 }
 

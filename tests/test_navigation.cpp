@@ -14,12 +14,19 @@ namespace {
 constexpr double kDt = 1.0 / 16.0;
 constexpr double kSeparation = 0.14;
 
+NavigationParams params_with(Avoidance avoidance) {
+  NavigationParams p;
+  p.avoidance = avoidance;
+  return p;
+}
+
 struct Bot {
   NavigationParams params;
   Navigator nav{params};
   RobotPose pose;
 
-  Bot(Vec2 p, double heading) : pose(RobotPose::at(p, heading)) {}
+  Bot(Vec2 p, double heading, Avoidance avoidance = Avoidance::rays)
+      : params(params_with(avoidance)), pose(RobotPose::at(p, heading)) {}
   Bot(const Bot&) = delete;
 
   RobotObservation observe() const {
@@ -149,8 +156,8 @@ TEST(Navigation, TargetOutsideTheAreaIsTurnedRightUntilInside) {
   EXPECT_EQ(b.nav.target(), (Vec2{4.9, -4.9}));
 }
 
-TEST(Navigation, AvoidsAnObstacleAheadThenCarriesOn) {
-  Bot b({0, 0}, 0.0);
+TEST(Navigation, NearestAvoidsAnObstacleAheadThenCarriesOn) {
+  Bot b({0, 0}, 0.0, Avoidance::nearest);
   b.nav.go_to({2, 0}, b.observe());
   RobotObservation o = b.observe();
   o.obstacle_gap_m = 0.05;
@@ -174,21 +181,72 @@ TEST(Navigation, AvoidsAnObstacleAheadThenCarriesOn) {
   EXPECT_LE(distance(b.pose.position, {2, 0}), 0.05);
 }
 
-TEST(Navigation, IgnoresObstaclesBesideOrBeyondTheTarget) {
-  Bot b({0, 0}, 0.0);
+TEST(Navigation, NearestIgnoresObstaclesBesideOrBeyondTheTarget) {
+  Bot b({0, 0}, 0.0, Avoidance::nearest);
   b.nav.go_to({1, 0}, b.observe());
   RobotObservation o = b.observe();
   o.obstacle_gap_m = 0.02;
   o.obstacle_direction = unit(1.0);  // beside, outside the 37.5 degree cone
   EXPECT_TRUE(driving(b.nav.step(o)));
   EXPECT_FALSE(b.nav.avoiding());
-  Bot near({0, 0}, 0.0);
+  Bot near({0, 0}, 0.0, Avoidance::nearest);
   near.nav.go_to({0.06, 0}, near.observe());
   o = near.observe();
   o.obstacle_gap_m = 0.08;  // straight ahead, but beyond the target (a wall behind it)
   o.obstacle_direction = {1.0, 0.0};
   EXPECT_TRUE(driving(near.nav.step(o)));
   EXPECT_FALSE(near.nav.avoiding());
+}
+
+// The originals' avoidance (SPEC 3): the resultant of the 24 rays within 37.5 degrees of ahead
+// interrupts the move; the robot turns away and drives open-loop for 0.08 m's worth of ticks.
+TEST(Navigation, RaysAvoidWhenTheResultantPointsAheadThenDriveOpenLoop) {
+  Bot b({0, 0}, 0.0);
+  b.nav.go_to({2, 0}, b.observe());
+  RobotObservation o = b.observe();
+  o.proximity_resultant = o.proximity_robots = 0.5 * unit(0.2);  // ahead, a little to the left
+  RobotCommand c = b.tick(o);
+  EXPECT_TRUE(b.nav.avoiding());
+  EXPECT_TRUE(turning_right(c));
+  while (turning_right(c = b.tick())) {
+  }
+  EXPECT_NEAR(-b.pose.heading_rad, 37.5 * kPi / 180 + 0.2, 0.1);
+  // Eight ticks of driving (0.08 m at 0.01 m a tick) whether or not the robot moves: the
+  // position is held still here, as if blocked.
+  int drove = 0;
+  const RobotPose held = b.pose;
+  while (b.nav.avoiding() && drove < 100) {
+    EXPECT_TRUE(driving(c));
+    ++drove;
+    b.pose = held;
+    c = b.tick();
+  }
+  EXPECT_EQ(drove, b.params.avoid_drive_ticks);
+  EXPECT_EQ(b.params.avoid_drive_ticks, 8);
+  EXPECT_TRUE(turning_left(c));  // back toward the target
+}
+
+TEST(Navigation, RaysIgnoreAResultantBesideTheWay) {
+  Bot b({0, 0}, 0.0);
+  b.nav.go_to({1, 0}, b.observe());
+  RobotObservation o = b.observe();
+  o.proximity_resultant = o.proximity_robots = 0.8 * unit(0.7);  // outside the 37.5 degree cone
+  EXPECT_TRUE(driving(b.nav.step(o)));
+  EXPECT_FALSE(b.nav.avoiding());
+}
+
+TEST(Navigation, RaysIgnoreTheWallNextToTheTarget) {
+  const Vec2 target{4.9, 0.0};  // on the foraging area's edge, the wall 0.1 m beyond
+  Bot b({4.8, 0}, 0.0);
+  b.nav.go_to(target, b.observe());
+  RobotObservation o = b.observe();
+  o.proximity_resultant = {0.7, 0.0};  // the wall, straight ahead
+  EXPECT_TRUE(driving(b.nav.step(o)));
+  EXPECT_FALSE(b.nav.avoiding());
+  o.proximity_robots = {0.3, 0.0};  // a robot in the way counts
+  o.proximity_resultant = {1.0, 0.0};
+  b.nav.step(o);
+  EXPECT_TRUE(b.nav.avoiding());
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ TEST(Neatfa, ItsRobotsReallyMove) {
   const Genome g = direct_genome({{0, 15, 16, 3.0, true}, {1, 15, 17, 2.0, true}, {2, 15, 18, 1.0, true}});
   auto a = make_neatfa(g, {}, c);
   std::vector<TrialSpec> specs{{trial_seed(1, 0), &c.distribution("random")}};
-  WorldSetup s{&c, specs[0].distribution, 6, specs[0].seed, PhysicsKind::kinematic, 0.0382};
+  WorldSetup s{&c, specs[0].distribution, 6, specs[0].seed, PhysicsKind::kinematic, 0.0382, {}};
   World w(s);
   const Vec2 start = w.poses()[0].position;
   auto controller = a->make_controller();

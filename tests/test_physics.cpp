@@ -97,9 +97,10 @@ TEST_P(BothEngines, RobotsNeverOverlapBeyondASmallTolerance) {
       }
     }
   }
-  // A crowd pressed together at full speed compresses a little in both engines (Box2D: about
-  // 1.2 cm here); 1.5 cm is under a tenth of a robot's diameter.
-  EXPECT_LT(worst, 0.015) << "deepest overlap " << worst << " m";
+  // The kinematic engine's motor-held contacts never overlap; Box2D's soft contacts let a crowd
+  // of 30 robots pushing with 15 N each compress by about 3 cm (docs/arena.md).
+  const double allowed = GetParam() == PhysicsKind::box2d ? 0.035 : 1e-9;
+  EXPECT_LT(worst, allowed) << "deepest overlap " << worst << " m";
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, BothEngines,

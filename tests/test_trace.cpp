@@ -62,7 +62,7 @@ class Recorder final : public TrialObserver {
   }
   void on_tick(int t, const World& w, const SwarmController& c) override {
     writer_.on_tick(t, w, c);
-    live_pheromones = static_cast<int64_t>(w.pheromones().size());
+    live_pheromones = static_cast<int64_t>(w.pheromones().live_count());
     laid_pheromones = w.pheromones().laid_total();
   }
   void on_end(int t, const World& w, const TrialResult& r) override {
@@ -212,6 +212,7 @@ TEST(Trace, SamplesEveryKTicksAndTheLastTick) {
 TEST(Trace, RecordsPheromonesLaidAndExpired) {
   TraceFixture f;
   f.world.pheromone_decay_per_s = 1.0;  // markers live about 7 s
+  f.world.pheromone_reinforcement = false;  // every marker lives its whole life
   f.world.duration_s = 30;
   f.algorithm = std::make_shared<LayingEverywhere>(f.algorithm);
   const std::string path = temp_path("pheromones.jsonl");
@@ -235,6 +236,31 @@ TEST(Trace, RecordsPheromonesLaidAndExpired) {
       EXPECT_EQ(p.expired_tick - p.birth_tick, 111);
     }
   }
+  EXPECT_EQ(live, recorder.live_pheromones);
+  EXPECT_EQ(t.seconds.back().pheromones, recorder.live_pheromones);
+}
+
+// Reinforced markers (SPEC 1) leave the trace under their old serial when refreshed: the
+// reader's live markers are the world's at every second.
+TEST(Trace, RecordsReinforcedPheromonesAsRefreshed) {
+  TraceFixture f;
+  f.world.pheromone_decay_per_s = 1.0;
+  f.world.duration_s = 30;
+  f.algorithm = std::make_shared<LayingEverywhere>(f.algorithm);
+  const std::string path = temp_path("refreshed.jsonl");
+  TraceInfo info{"laying-everywhere", "kinematic", 5, 1.0, 1};
+  TraceWriter writer(path, info);
+  Recorder recorder(writer);
+  const BatchSetup setup{&f.world, 6, PhysicsKind::kinematic, 0};
+  const TrialSpec spec{5, &f.world.distribution("random")};
+  run_batch(*f.algorithm, setup, std::span(&spec, 1), &recorder);
+  const Trace t = read_trace(path);
+  int64_t live = 0, early = 0;
+  for (const TracePheromone& p : t.pheromones) {
+    if (p.expired_tick < 0) ++live;
+    if (p.expired_tick >= 0 && p.expired_tick - p.birth_tick < 111) ++early;  // refreshed
+  }
+  EXPECT_GT(early, 0) << "nothing was refreshed";
   EXPECT_EQ(live, recorder.live_pheromones);
   EXPECT_EQ(t.seconds.back().pheromones, recorder.live_pheromones);
 }
@@ -348,9 +374,9 @@ TEST_F(MalformedTrace, MissingOrEmptyOrBinary) {
 TEST_F(MalformedTrace, WrongVersionOrTypes) {
   const std::string header = (*good_)[0];
   expect_rejected(
-      edited("v2.jsonl", 0,
-             std::string(header).replace(header.find("\"version\":1"), 11, "\"version\":2")),
-      "line 1: trace format version 2 is not supported");
+      edited("v3.jsonl", 0,
+             std::string(header).replace(header.find("\"version\":2"), 11, "\"version\":3")),
+      "line 1: trace format version 3 is not supported");
   expect_rejected(
       edited("robots.jsonl", 0,
              std::string(header).replace(header.find("\"robots\":10"), 11, "\"robots\":\"10\"")),

@@ -112,11 +112,135 @@ TEST(Pheromones, LayingHereRespectsTheClearance) {
   std::vector<RobotCommand> lay{{0.16, 0.16, LayPheromone::here, {}}};
   for (int t = 0; t < 10; ++t) w->step(lay);  // 0.1 m of driving
   // Laid at x = 1.00 and 1.06: at 1.05 the first marker is still within 0.05 m.
-  EXPECT_EQ(w->pheromones().size(), 2u);
+  EXPECT_EQ(w->pheromones().live_count(), 2u);
   std::vector<RobotCommand> at{{0, 0, LayPheromone::at_point, {3, 3}}};
   w->step(at);
   w->step(at);  // at_point ignores the clearance (CPFA marks remembered sites)
-  EXPECT_EQ(w->pheromones().size(), 4u);
+  EXPECT_EQ(w->pheromones().live_count(), 4u);
+}
+
+// SPEC 1: a robot laying "here" resets every marker within 0.09 m to weight 1 (the original
+// NeatFA code), so a used trail outlives the 181 s lifetime; markers farther away, and markers
+// laid at a point (CPFA's), age on.
+TEST(Pheromones, LayingHereReinforcesMarkersWithinTheRefreshRadius) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {}, {RobotPose::at({1, 1}, 0)});
+  const std::vector<RobotCommand> stop{kStop};
+  const std::vector<RobotCommand> at{{0, 0, LayPheromone::at_point, {1.08, 1}}};
+  const std::vector<RobotCommand> far{{0, 0, LayPheromone::at_point, {1.2, 1}}};
+  const std::vector<RobotCommand> here{{0, 0, LayPheromone::here, {}}};
+  w->step(at);   // 0.08 m from the robot: refreshed
+  w->step(far);  // 0.2 m away: not
+  const int64_t life = w->pheromones().lifetime_ticks();
+  for (int64_t t = 0; t < life - 10; ++t) w->step(stop);
+  w->step(here);  // refreshes the marker 0.08 m away; none within 0.05 m: lays one too
+  const auto& f = w->pheromones();
+  auto weight_at = [&](Vec2 p) {
+    double best = 0;
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      if (f.alive(k) && distance(f.position(k), p) < 1e-12) best = std::max(best, f.weight(k, w->tick()));
+    }
+    return best;
+  };
+  EXPECT_NEAR(weight_at({1.08, 1}), std::exp(-c.pheromone_decay_per_s / 16), 1e-12);  // a tick on
+  EXPECT_LT(weight_at({1.2, 1}), 0.01);
+  for (int t = 0; t < 20; ++t) w->step(stop);
+  // The far one expired at its lifetime; the refreshed one lives on, found by look-ups.
+  EXPECT_EQ(weight_at({1.2, 1}), 0.0);
+  EXPECT_GT(weight_at({1.08, 1}), 0.9);
+  EXPECT_TRUE(f.any_within({1.08, 1.01}, 0.02));
+  EXPECT_FALSE(f.any_within({1.2, 1.01}, 0.02));
+  // Without reinforcement it would have expired with the other.
+  WorldConfig off;
+  off.pheromone_reinforcement = false;
+  auto v = scripted_world(off, {}, {RobotPose::at({1, 1}, 0)});
+  v->step(at);
+  for (int64_t t = 0; t < life - 10; ++t) v->step(stop);
+  v->step(here);
+  for (int t = 0; t < 20; ++t) v->step(stop);
+  EXPECT_FALSE(v->pheromones().any_within({1.08, 1.01}, 0.02));
+}
+
+TEST(Pheromones, ARefreshedMarkerLeavesATombstoneThatIsNeverFound) {
+  PheromoneField f(5.0, 0.0382, 0.001, 16);
+  f.lay({1, 1}, 0);
+  f.lay({3, 3}, 0);
+  EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100), 1);
+  EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100), 0);  // already weight 1 this tick
+  EXPECT_EQ(f.size(), 3u);
+  EXPECT_EQ(f.live_count(), 2u);
+  EXPECT_FALSE(f.alive(0));
+  EXPECT_EQ(f.weight(0, 100), 0.0);
+  EXPECT_EQ(f.weight(2, 100), 1.0);
+  EXPECT_EQ(f.position(2), (Vec2{1, 1}));
+  f.expire(f.lifetime_ticks());  // the tombstone and the unrefreshed marker go
+  EXPECT_EQ(f.size(), 1u);
+  EXPECT_EQ(f.live_count(), 1u);
+  EXPECT_TRUE(f.any_within({1, 1}, 0.01));
+  EXPECT_FALSE(f.any_within({3, 3}, 0.01));
+}
+
+// SPEC 1 pickup: a seed whose centre is within the pickup radius (0.09 m under `equal`) is
+// taken, also one the robot drives onto; a robot whose command is not looking takes none.
+TEST(Pickup, ASeedWithinTheRadiusIsTakenAndOneDrivenOnto) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {{1.085, 1.0}}, {RobotPose::at({1, 1}, 0)});
+  w->step(std::vector{kStop});
+  EXPECT_EQ(w->pickups(), 1) << "a seed at 0.085 m";
+  auto v = scripted_world(c, {{1.305, 1.0}}, {RobotPose::at({1, 1}, 0)});
+  const std::vector<RobotCommand> east{{0.16, 0.16, LayPheromone::no, {}}};
+  int ticks = 0;
+  while (v->pickups() == 0 && ticks < 100) {
+    v->step(east);
+    ++ticks;
+  }
+  EXPECT_EQ(v->pickups(), 1);
+  EXPECT_EQ(ticks, 22);  // 0.305 - 0.09 = 0.215 m at 0.01 m a tick: inside on the 22nd
+  auto u = scripted_world(c, {{1.095, 1.0}}, {RobotPose::at({1, 1}, 0)});
+  u->step(std::vector{kStop});
+  EXPECT_EQ(u->pickups(), 0) << "a seed at 0.095 m";
+}
+
+TEST(Pickup, RefusedWhileTheControllerIsNotLooking) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {{1.05, 1.0}}, {RobotPose::at({1, 1}, 0)});
+  RobotCommand blind{};
+  blind.looking = false;
+  for (int t = 0; t < 50; ++t) w->step(std::vector{blind});
+  EXPECT_EQ(w->pickups(), 0);
+  w->step(std::vector{kStop});
+  EXPECT_EQ(w->pickups(), 1);
+}
+
+TEST(Pickup, ASensingPeriodChecksOnlyOnItsTicks) {
+  const WorldConfig c;
+  static std::vector<Vec2> seeds{{1.305, 1.0}};
+  static std::vector<RobotPose> poses{RobotPose::at({1, 1}, 0)};
+  WorldSetup s;
+  s.config = &c;
+  s.seeds = &seeds;
+  s.poses = &poses;
+  s.sensing = {0.13, 8};  // CPFA under rules = originals: 0.13 m, every 8 ticks
+  World w(s);
+  const std::vector<RobotCommand> east{{0.16, 0.16, LayPheromone::no, {}}};
+  int ticks = 0;
+  while (w.pickups() == 0 && ticks < 100) {
+    w.step(east);
+    ++ticks;
+  }
+  // Within 0.13 m after 18 ticks (0.305 - 0.13 = 0.175 m), checked on the step of tick 24.
+  EXPECT_EQ(ticks, 25);
+}
+
+TEST(StartPoses, TheGridIsCentredOnTheNestFacingEast) {
+  WorldConfig c;
+  c.start = StartLayout::grid;
+  Rng rng(1);
+  const auto poses = place_robots(c, 6, rng);  // three columns, two rows
+  ASSERT_EQ(poses.size(), 6u);
+  EXPECT_EQ(poses[0].position, (Vec2{-0.2, 0.1}));
+  EXPECT_EQ(poses[5].position, (Vec2{0.2, -0.1}));
+  for (const auto& p : poses) EXPECT_EQ(p.heading_rad, 0.0);
 }
 
 TEST(Pheromones, DecayAndExpiry) {

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arena/rules_json.hpp"
+
 #include "arena/trace.hpp"
 #include "common/error.hpp"
 #include "common/limits.hpp"
@@ -79,6 +81,7 @@ void run(const RunOptions& o) {
     j["trials"] = o.trials;
     j["physics"] = sc->physics_name;
     j["duration_s"] = sc->world.duration_s;
+    j["world_rules"] = world_rules_json(sc->world);
     j["seeds_total"] = sc->distribution->seed_count();
     j["seeds_collected_mean"] = col.mean;
     j["percent_collected_mean"] = pc.mean;

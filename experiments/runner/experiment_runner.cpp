@@ -17,6 +17,7 @@
 #include "algorithms/cpfa/tuning_output.hpp"
 #include "algorithms/neatfa/neatfa_evolution.hpp"
 #include "algorithms/registry.hpp"
+#include "arena/rules_json.hpp"
 #include "arena/trial.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -461,6 +462,7 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
                           {"cpfa_trials", b.cpfa_trials},
                           {"eval_trials", b.eval_trials},
                           {"duration_s", b.duration_s}}},
+                        {"world_rules", world_rules_json(spec.world)},
                         {"git_commit", git_commit()},
                         {"backend", backend.describe()},
                         {"finished", false},
