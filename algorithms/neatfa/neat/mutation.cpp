@@ -53,6 +53,20 @@ bool initial_link(const Config& c, const NodeGene& from, const NodeGene& to) {
   return c.allow_recurrent && (from.id != to.id || c.allow_self_loops);
 }
 
+// Which of `candidates` splittable connections (in innovation order) add-node splits. In a
+// genome of fewer than kSmallGenome connection genes, the original NEAT code walks from the
+// oldest candidate and moves on with probability kMoveOn at each, so the initial input-output
+// links are split far more often than the newest ones. On XOR this saves about 600 of the
+// 5,200 evaluations a uniform pick needs (docs/neat.md). Larger genomes pick uniformly.
+long pick_split(std::size_t genes, long candidates, Rng& rng) {
+  constexpr std::size_t kSmallGenome = 15;
+  constexpr double kMoveOn = 0.3;
+  if (genes >= kSmallGenome) return static_cast<long>(rng.below(candidates));
+  long pick = 0;
+  while (pick + 1 < candidates && rng.bernoulli(kMoveOn)) ++pick;
+  return pick;
+}
+
 }  // namespace
 
 Genome initial_genome(const Config& c, Rng& rng, InnovationTracker& tracker) {
@@ -94,7 +108,7 @@ bool mutate_add_node(Genome& g, Rng& rng, InnovationTracker& tracker) {
   };
   const auto candidates = std::count_if(g.connections.begin(), g.connections.end(), splittable);
   if (candidates == 0) return false;
-  auto pick = static_cast<long>(rng.below(candidates));
+  auto pick = pick_split(g.connections.size(), candidates, rng);
   auto it = std::find_if(g.connections.begin(), g.connections.end(),
                          [&](const ConnectionGene& c) { return splittable(c) && pick-- == 0; });
   const ConnectionGene old = *it;

@@ -26,8 +26,11 @@ void mutate(Genome& g, const Config& c, Rng& rng, InnovationTracker& tracker);
 void mutate_weights(Genome& g, const Config& c, Rng& rng);
 // Splits a random enabled connection a -> b (never one from the bias node, as in the original
 // NEAT code: the new node would see a constant; this matters on XOR) into a -> new (weight 1) and
-// new -> b (the old weight); the old one is disabled. False if there is no candidate, or if this
-// genome already holds the node this generation's tracker gives for the split.
+// new -> b (the old weight); the old one is disabled. In genomes of fewer than 15 connection
+// genes the older connections are preferred (as the original code: the k-th oldest candidate
+// with probability 0.7 x 0.3^k), in larger ones the pick is uniform. False if there is no
+// candidate, or if this genome already holds the node this generation's tracker gives for the
+// split.
 bool mutate_add_node(Genome& g, Rng& rng, InnovationTracker& tracker);
 // Adds a connection between a random pair not yet connected, with a weight in
 // (-weight_init_range, weight_init_range). Without allow_recurrent, a pair that would close a
