@@ -9,6 +9,7 @@
 
 #include "algorithms/neatfa/neat/tasks/benchmark.hpp"
 #include "algorithms/neatfa/neat/tasks/pole.hpp"
+#include "algorithms/neatfa/neat/tasks/pole_nv.hpp"
 #include "algorithms/neatfa/neat/tasks/xor.hpp"
 #include "common/limits.hpp"
 #include "common/parallel.hpp"
@@ -42,33 +43,40 @@ void add_common_options(CLI::App& cmd, BenchmarkOptions& o) {
   cmd.add_flag("--json", o.json, "Print the summary as JSON");
 }
 
-void print_summary(const std::string& task, const neat::tasks::BenchmarkSummary& s, bool json) {
+// `generalises`: the task has a generalisation test, whose mean score is then reported too.
+void print_summary(const std::string& task, const neat::tasks::BenchmarkSummary& s,
+                   bool generalises, bool json) {
   if (json) {
-    const nlohmann::json j = {{"runs", s.runs},
-                              {"population", s.population},
-                              {"mean_evaluations", s.mean_evaluations},
-                              {"worst_evaluations", s.worst_evaluations},
-                              {"failures", s.failures},
-                              {"mean_hidden_nodes", s.mean_hidden_nodes},
-                              {"mean_connections", s.mean_connections},
-                              {"wall_seconds", s.wall_seconds}};
+    nlohmann::json j = {{"runs", s.runs},
+                        {"population", s.population},
+                        {"mean_evaluations", s.mean_evaluations},
+                        {"worst_evaluations", s.worst_evaluations},
+                        {"failures", s.failures},
+                        {"mean_hidden_nodes", s.mean_hidden_nodes},
+                        {"mean_connections", s.mean_connections},
+                        {"wall_seconds", s.wall_seconds}};
+    if (generalises) j["mean_generalisation"] = s.mean_generalisation;
     std::printf("%s\n", j.dump(2).c_str());
     return;
   }
-  std::printf("%s", fmt::format("NEAT {}: {} runs, population {}\n"
-                                "  mean evaluations   {:.1f}\n"
-                                "  worst evaluations  {}\n"
-                                "  failures           {}\n"
-                                "  mean hidden nodes  {:.2f}\n"
-                                "  mean connections   {:.2f}\n"
-                                "  wall seconds       {:.2f}\n",
-                                task, s.runs, s.population, s.mean_evaluations, s.worst_evaluations,
-                                s.failures, s.mean_hidden_nodes, s.mean_connections, s.wall_seconds)
-                        .c_str());
+  std::string text = fmt::format(
+      "NEAT {}: {} runs, population {}\n"
+      "  mean evaluations   {:.1f}\n"
+      "  worst evaluations  {}\n"
+      "  failures           {}\n"
+      "  mean hidden nodes  {:.2f}\n"
+      "  mean connections   {:.2f}\n",
+      task, s.runs, s.population, s.mean_evaluations, s.worst_evaluations, s.failures,
+      s.mean_hidden_nodes, s.mean_connections);
+  if (generalises) {
+    text += fmt::format("  generalisation     {:.1f} of 625 start states\n", s.mean_generalisation);
+  }
+  text += fmt::format("  wall seconds       {:.2f}\n", s.wall_seconds);
+  std::printf("%s", text.c_str());
 }
 
 // The task sees the final config (a --config file may change e.g. the activation function).
-using TaskFactory = std::function<neat::tasks::TaskFunction(const neat::Config&)>;
+using TaskFactory = std::function<neat::tasks::Task(const neat::Config&)>;
 
 void run(const std::string& task_name, neat::Config config, const TaskFactory& make_task,
          const BenchmarkOptions& o) {
@@ -79,11 +87,12 @@ void run(const std::string& task_name, neat::Config config, const TaskFactory& m
   if (o.population > 0) config.population_size = o.population;
   config.validate();
   Progress progress("neat " + task_name, o.runs);
+  const neat::tasks::Task task = make_task(config);
   const auto summary =
-      neat::tasks::run_benchmark(config, make_task(config), o.runs, o.generations, o.seed,
-                                 o.threads, [&](int done) { progress.update(done); });
+      neat::tasks::run_benchmark(config, task, o.runs, o.generations, o.seed, o.threads,
+                                 [&](int done) { progress.update(done); });
   progress.finish();
-  print_summary(task_name, summary, o.json);
+  print_summary(task_name, summary, bool(task.champion_test), o.json);
 }
 
 }  // namespace
@@ -99,31 +108,38 @@ void add_neat_command(CLI::App& app) {
   xor_cmd->callback([xor_options] {
     run(
         "xor", neat::tasks::xor_config(),
-        [](const neat::Config& c) -> neat::tasks::TaskFunction {
-          return [c](const neat::Genome& g, uint64_t) { return neat::tasks::evaluate_xor(g, c); };
-        },
-        *xor_options);
+        [](const neat::Config& c) { return neat::tasks::xor_task(c); }, *xor_options);
   });
 
   auto pole_options = std::make_shared<BenchmarkOptions>();
   auto pole_settings = std::make_shared<neat::tasks::PoleSettings>();
+  auto no_velocities = std::make_shared<bool>(false);
   pole_options->runs = 50;
   pole_options->generations = 200;
   CLI::App* pole_cmd = neat->add_subcommand(
-      "pole", "Double pole balancing with velocities: evaluations until 100,000 steps balanced");
+      "pole", "Double pole balancing: evaluations until 100,000 steps balanced");
   add_common_options(*pole_cmd, *pole_options);
-  pole_cmd->add_option("--initial-angle", pole_settings->initial_angle_degrees,
-                       "Long pole's initial angle in degrees");
+  CLI::Option* angle = pole_cmd->add_option(
+      "--initial-angle", pole_settings->initial_angle_degrees,
+      "Long pole's initial angle in degrees (default 1, without velocities 4.5)");
   pole_cmd->add_option("--max-steps", pole_settings->max_steps, "Steps that count as balanced")
       ->check(CLI::Range(1, 100000000));
-  pole_cmd->callback([pole_options, pole_settings] {
+  pole_cmd->add_flag("--no-velocities", *no_velocities,
+                     "The network sees no velocities (Gruau's fitness, recurrent networks, "
+                     "population 1,000; a solution must also generalise)");
+  pole_cmd->callback([pole_options, pole_settings, no_velocities, angle] {
+    neat::tasks::PoleSettings settings = *pole_settings;
+    if (!*no_velocities) {
+      run(
+          "pole", neat::tasks::pole_config(),
+          [settings](const neat::Config& c) { return neat::tasks::pole_task(c, settings); },
+          *pole_options);
+      return;
+    }
+    if (angle->count() == 0) settings.initial_angle_degrees = 4.5;
     run(
-        "pole", neat::tasks::pole_config(),
-        [settings = *pole_settings](const neat::Config& c) -> neat::tasks::TaskFunction {
-          return [c, settings](const neat::Genome& g, uint64_t) {
-            return neat::tasks::evaluate_pole(g, c, settings);
-          };
-        },
+        "pole without velocities", neat::tasks::pole_nv_config(),
+        [settings](const neat::Config& c) { return neat::tasks::pole_nv_task(c, settings); },
         *pole_options);
   });
 }

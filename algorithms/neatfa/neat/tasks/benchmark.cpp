@@ -33,30 +33,40 @@ class SolvingEvaluator final : public Evaluator {
 
 }  // namespace
 
-RunResult run_until_solved(const Config& c, const TaskFunction& task, int max_generations,
-                           uint64_t seed) {
+RunResult run_until_solved(const Config& c, const Task& task, int max_generations, uint64_t seed) {
   Evolution evo(c, seed);
-  SolvingEvaluator evaluator(task);
+  SolvingEvaluator evaluator(task.evaluate);
   RunResult r;
-  for (int g = 0; g < max_generations; ++g) {
+  auto solved_by = [&r](const Genome& winner) {
+    r.solved = true;
+    r.hidden_nodes = winner.count(NodeType::kHidden);
+    r.connections = winner.enabled_connections();
+  };
+  bool tested_any = false;
+  uint64_t last_tested = 0;
+  for (int g = 0; g < max_generations && !r.solved; ++g) {
     const GenerationStats& st = evo.advance(evaluator);
     r.generations = g + 1;
     r.evaluations = st.evaluations;
-    const int solver = evaluator.first_solver();
-    if (solver >= 0) {
-      const Genome& winner = evo.genomes()[solver];
-      r.solved = true;
+    if (task.champion_test) {
+      if (tested_any && st.champion.id == last_tested) continue;
+      tested_any = true;
+      last_tested = st.champion.id;
+      const ChampionVerdict v = task.champion_test(st.champion);
+      if (v.solved) {
+        solved_by(st.champion);
+        r.generalisation = v.generalisation;
+      }
+    } else if (const int solver = evaluator.first_solver(); solver >= 0) {
+      solved_by(evo.genomes()[solver]);
       r.evaluations = st.evaluations - static_cast<int64_t>(evo.genomes().size()) + solver + 1;
-      r.hidden_nodes = winner.count(NodeType::kHidden);
-      r.connections = winner.enabled_connections();
-      break;
     }
   }
   return r;
 }
 
-BenchmarkSummary run_benchmark(const Config& c, const TaskFunction& task, int runs,
-                               int max_generations, uint64_t seed, int threads,
+BenchmarkSummary run_benchmark(const Config& c, const Task& task, int runs, int max_generations,
+                               uint64_t seed, int threads,
                                const std::function<void(int)>& on_run_done) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<RunResult> results(runs);
@@ -82,11 +92,13 @@ BenchmarkSummary run_benchmark(const Config& c, const TaskFunction& task, int ru
     s.mean_evaluations += static_cast<double>(r.evaluations);
     s.mean_hidden_nodes += r.hidden_nodes;
     s.mean_connections += r.connections;
+    s.mean_generalisation += r.generalisation;
   }
   if (solved > 0) {
     s.mean_evaluations /= solved;
     s.mean_hidden_nodes /= solved;
     s.mean_connections /= solved;
+    s.mean_generalisation /= solved;
   }
   s.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;

@@ -11,11 +11,13 @@ namespace forage::neat::tasks {
 struct RunResult {
   bool solved = false;
   // Genomes evaluated up to and including the first solver (in population order) of the
-  // solving generation, as the original code counts; the whole budget when unsolved.
+  // solving generation, as the original code counts; with a champion test, the whole solving
+  // generation (its champion is known only then); the whole budget when unsolved.
   int64_t evaluations = 0;
-  int generations = 0;   // evaluated
-  int hidden_nodes = 0;  // of the first solver
-  int connections = 0;   // enabled, of the first solver
+  int generations = 0;     // evaluated
+  int hidden_nodes = 0;    // of the solver
+  int connections = 0;     // enabled, of the solver
+  int generalisation = 0;  // of the solver (tasks with a champion test)
 };
 
 struct BenchmarkSummary {
@@ -26,18 +28,19 @@ struct BenchmarkSummary {
   int failures = 0;
   double mean_hidden_nodes = 0;  // of the solutions
   double mean_connections = 0;
+  double mean_generalisation = 0;  // of the solutions (tasks with a champion test)
   double wall_seconds = 0;
 };
 
-// One run: generations until a genome solves the task, at most max_generations.
-RunResult run_until_solved(const Config& c, const TaskFunction& task, int max_generations,
-                           uint64_t seed);
+// One run: generations until a genome solves the task, at most max_generations. A champion
+// test is not repeated on a champion already tested (a copied champion keeps its id).
+RunResult run_until_solved(const Config& c, const Task& task, int max_generations, uint64_t seed);
 
 // `runs` runs with seeds derived from `seed`, spread over `threads` threads (one run per
 // thread at a time, so results do not depend on the thread count). `on_run_done(done)` is
 // called (serialised) after each run.
-BenchmarkSummary run_benchmark(const Config& c, const TaskFunction& task, int runs,
-                               int max_generations, uint64_t seed, int threads,
+BenchmarkSummary run_benchmark(const Config& c, const Task& task, int runs, int max_generations,
+                               uint64_t seed, int threads,
                                const std::function<void(int)>& on_run_done = {});
 
 }  // namespace forage::neat::tasks

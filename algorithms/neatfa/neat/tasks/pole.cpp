@@ -3,8 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "algorithms/neatfa/neat/network.hpp"
-
 namespace forage::neat::tasks {
 namespace {
 
@@ -29,6 +27,9 @@ CartPole::State add_scaled(const CartPole::State& a, const CartPole::State& d, d
 CartPole::CartPole(const PoleSettings& settings) : integration_steps_(settings.integration_steps) {
   state_[2] = settings.initial_angle_degrees * std::numbers::pi / 180.0;
 }
+
+CartPole::CartPole(const State& start, int integration_steps)
+    : state_(start), integration_steps_(integration_steps) {}
 
 CartPole::State CartPole::derivatives(const State& s, double force) const {
   // Wieland's equations for N poles on a cart: each pole contributes an effective force and
@@ -76,25 +77,33 @@ std::array<double, 6> CartPole::inputs() const {
           state_[3] / 2.0, state_[4] / 0.52, state_[5] / 2.0};
 }
 
+std::array<double, 3> CartPole::position_inputs() const {
+  return {state_[0] / 4.8, state_[2] / 0.52, state_[4] / 0.52};
+}
+
+double CartPole::force(double output) {
+  return (output - 0.5) * 2.0 * kForceMax;
+}
+
+Network pole_network(const Genome& g, const Config& c) {
+  return Network(g, c.activation,
+                 c.allow_recurrent ? NetworkMode::kRecurrent : NetworkMode::kFeedForward);
+}
+
 Config pole_config() {
   return Config::paper(6, 1);
 }
 
 Outcome evaluate_pole(const Genome& g, const Config& c, const PoleSettings& settings) {
-  const Network net(g, c.activation,
-                    c.allow_recurrent ? NetworkMode::kRecurrent : NetworkMode::kFeedForward);
+  const Network net = pole_network(g, c);
   NetworkState state(net, 1);
   CartPole cart(settings);
-  double out = 0;
-  int steps = 0;
-  while (steps < settings.max_steps) {
-    const auto in = cart.inputs();
-    net.activate(state, in, std::span<double>(&out, 1));
-    cart.act((out - 0.5) * 2.0 * kForceMax);
-    if (cart.failed()) break;
-    ++steps;
-  }
+  const int steps = balance(net, state, cart, settings.max_steps, true, [](const CartPole&) {});
   return {static_cast<double>(steps), steps == settings.max_steps};
+}
+
+Task pole_task(const Config& c, const PoleSettings& settings) {
+  return {[c, settings](const Genome& g, uint64_t) { return evaluate_pole(g, c, settings); }, {}};
 }
 
 }  // namespace forage::neat::tasks

@@ -1,5 +1,7 @@
 #pragma once
-// A benchmark task scores one genome: its fitness and whether it solves the task.
+// A benchmark task scores one genome: its fitness and whether it solves the task. Tasks whose
+// solutions must pass a costlier test (the double pole without velocities) judge only each
+// generation's champion, with a champion test.
 #include <cstdint>
 #include <functional>
 
@@ -13,5 +15,19 @@ struct Outcome {
 };
 
 using TaskFunction = std::function<Outcome(const Genome&, uint64_t seed)>;
+
+struct ChampionVerdict {
+  bool solved = false;
+  int generalisation = 0;  // start states the champion generalised to (0 if never tested)
+};
+
+using ChampionTest = std::function<ChampionVerdict(const Genome&)>;
+
+struct Task {
+  TaskFunction evaluate;
+  // Empty: a generation is solved by its first genome whose Outcome says so. Set: only by its
+  // champion (the highest fitness, the first on ties) passing this test.
+  ChampionTest champion_test;
+};
 
 }  // namespace forage::neat::tasks

@@ -33,4 +33,8 @@ Outcome evaluate_xor(const Genome& g, const Config& c) {
   return {(4.0 - error) * (4.0 - error), solved};
 }
 
+Task xor_task(const Config& c) {
+  return {[c](const Genome& g, uint64_t) { return evaluate_xor(g, c); }, {}};
+}
+
 }  // namespace forage::neat::tasks

@@ -13,5 +13,7 @@ namespace forage::neat::tasks {
 Config xor_config();
 // The four patterns run as four lanes of one feed-forward step.
 Outcome evaluate_xor(const Genome& g, const Config& c);
+// evaluate_xor as a benchmark task.
+Task xor_task(const Config& c);
 
 }  // namespace forage::neat::tasks
