@@ -7,6 +7,7 @@
 namespace forage::neat {
 namespace {
 
+using testing::Link;
 using testing::make_genome;
 
 Config ff_config() {
@@ -79,6 +80,34 @@ TEST(NeatMutation, AddNodeSplitsAndNeverSplitsTheBias) {
     EXPECT_EQ(g.connections[2].weight, 1.0);
     EXPECT_EQ(g.connections[3].weight, 0.7);
   }
+}
+
+// How often add-node splits each connection of a genome with `inputs` inputs (and the bias),
+// all connected to one output: the split connection is the one add-node disables.
+std::vector<double> split_frequencies(int inputs) {
+  std::vector<Link> links;
+  for (int i = 0; i <= inputs; ++i) links.push_back({i, i, inputs + 1, 0.5});  // i == inputs: bias
+  const Genome start = make_genome(inputs, true, 1, {}, links);
+  std::vector<double> freq(inputs, 0.0);
+  Rng rng(8);
+  const int kTrials = 4000;
+  for (int t = 0; t < kTrials; ++t) {
+    Genome g = start;
+    InnovationTracker tracker(inputs + 1, inputs + 2);
+    EXPECT_TRUE(mutate_add_node(g, rng, tracker));
+    for (int i = 0; i < inputs; ++i) freq[i] += !g.connections[i].enabled / double(kTrials);
+  }
+  return freq;
+}
+
+TEST(NeatMutation, AddNodePrefersOldConnectionsInSmallGenomes) {
+  // 5 splittable connections (6 genes): the k-th oldest with probability 0.7 x 0.3^k, the
+  // newest taking the rest (0.3^4).
+  const std::vector<double> small = split_frequencies(5);
+  const double expected[5] = {0.7, 0.21, 0.063, 0.0189, 0.0081};
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(small[k], expected[k], 0.02) << "connection " << k;
+  // 20 splittable connections (21 genes): uniform.
+  for (double f : split_frequencies(20)) EXPECT_NEAR(f, 0.05, 0.015);
 }
 
 TEST(NeatMutation, AddLinkNeverCreatesACycleWithoutRecurrence) {

@@ -1,0 +1,40 @@
+// NEAT's quality on the paper's benchmarks must not regress silently. A run's evaluation count
+// is a function of the master seed, so a fixed set of runs gives one exact figure per build;
+// each test fails when that figure rises above a ceiling a little (about 8%) above what this
+// library measured when the test was written. A change that makes NEAT worse (a rule switched
+// off, a worse default) fails here the day it lands; one that makes it better should lower the
+// ceiling.
+//
+// The figures are exact for a given build: the network computes in float with the CPU's SIMD
+// width (-march=native), so a CPU with other vector units rounds differently and every run
+// takes another course (this is what moved `forage neat xor --seed 1` from 4,525 to 5,664
+// evaluations when the default build became native). The XOR set is large enough (a standard
+// error of about 4% of its mean) to stay under its ceiling on such a build; the double-pole
+// set is small for time (about 25%), so there re-measure before trusting its ceiling.
+#include <gtest/gtest.h>
+
+#include "algorithms/neatfa/neat/tasks/benchmark.hpp"
+#include "algorithms/neatfa/neat/tasks/pole.hpp"
+#include "algorithms/neatfa/neat/tasks/xor.hpp"
+
+namespace forage::neat::tasks {
+namespace {
+
+TEST(NeatQuality, XorEvaluationsStayUnderTheCeiling) {
+  // Measured: 4,651 mean evaluations over these 200 runs (the paper: 4,755).
+  const Config c = xor_config();
+  const BenchmarkSummary s = run_benchmark(c, xor_task(c), 200, 100, 1, 2);
+  EXPECT_EQ(s.failures, 0);
+  EXPECT_LT(s.mean_evaluations, 5000.0);
+}
+
+TEST(NeatQuality, DoublePoleEvaluationsStayUnderTheCeiling) {
+  // Measured: 3,043 mean evaluations over these 12 runs (the paper: 3,600).
+  const Config c = pole_config();
+  const BenchmarkSummary s = run_benchmark(c, pole_task(c, PoleSettings{}), 12, 200, 1, 2);
+  EXPECT_EQ(s.failures, 0);
+  EXPECT_LT(s.mean_evaluations, 3300.0);
+}
+
+}  // namespace
+}  // namespace forage::neat::tasks
