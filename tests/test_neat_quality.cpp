@@ -1,7 +1,7 @@
 // NEAT's quality on the paper's benchmarks must not regress silently. A run's evaluation count
 // is a function of the master seed, so a fixed set of runs gives one exact figure per build;
-// each test fails when that figure rises above a ceiling a little (about 8%) above what this
-// library measured when the test was written. A change that makes NEAT worse (a rule switched
+// each test fails when that figure rises above a ceiling a little above what this library
+// measured when the test was written. A change that makes NEAT worse (a rule switched
 // off, a worse default) fails here the day it lands; one that makes it better should lower the
 // ceiling.
 //
@@ -10,7 +10,7 @@
 // takes another course (this is what moved `forage neat xor --seed 1` from 4,525 to 5,664
 // evaluations when the default build became native). The XOR set is large enough (a standard
 // error of about 4% of its mean) to stay under its ceiling on such a build; the double-pole
-// set is small for time (about 25%), so there re-measure before trusting its ceiling.
+// set is smaller for time (about 13%), so there re-measure before trusting its ceiling.
 #include <gtest/gtest.h>
 
 #include "algorithms/neatfa/neat/tasks/benchmark.hpp"
@@ -29,11 +29,13 @@ TEST(NeatQuality, XorEvaluationsStayUnderTheCeiling) {
 }
 
 TEST(NeatQuality, DoublePoleEvaluationsStayUnderTheCeiling) {
-  // Measured: 3,043 mean evaluations over these 12 runs (the paper: 3,600).
+  // Measured: 3,579 mean evaluations over these 40 runs (the paper: 3,600). The ceiling is
+  // 20% up (2 standard errors): a change that only reroutes the random stream moves a set this
+  // small by about 13%.
   const Config c = pole_config();
-  const BenchmarkSummary s = run_benchmark(c, pole_task(c, PoleSettings{}), 12, 200, 1, 2);
+  const BenchmarkSummary s = run_benchmark(c, pole_task(c, PoleSettings{}), 40, 200, 1, 2);
   EXPECT_EQ(s.failures, 0);
-  EXPECT_LT(s.mean_evaluations, 3300.0);
+  EXPECT_LT(s.mean_evaluations, 4300.0);
 }
 
 }  // namespace
