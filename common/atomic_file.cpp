@@ -75,11 +75,36 @@ void append_line_durably(const std::filesystem::path& path, std::string_view lin
   ::close(fd);
 }
 
-std::string read_file(const std::filesystem::path& path) {
+void require_regular_file(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    fail("{}: no such file", path.string());
+  const fs::file_status status = fs::status(path, ec);
+  switch (status.type()) {
+    case fs::file_type::regular:
+      return;
+    case fs::file_type::not_found:
+      if (fs::is_symlink(fs::symlink_status(path, ec))) {
+        fail("{}: a symbolic link to nothing (no such file)", path.string());
+      }
+      fail("{}: no such file", path.string());
+    case fs::file_type::directory:
+      fail("{}: is a folder, not a file", path.string());
+    case fs::file_type::fifo:
+      fail("{}: is a FIFO (named pipe), not a file", path.string());
+    case fs::file_type::socket:
+      fail("{}: is a socket, not a file", path.string());
+    case fs::file_type::block:
+    case fs::file_type::character:
+      fail("{}: is a device, not a file", path.string());
+    default:
+      // status() failed for another reason than absence: a folder on the way not searchable.
+      fail("{}: cannot be read: {}", path.string(), ec ? ec.message() : "not a file");
   }
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  require_regular_file(path);
+  std::error_code ec;
   // A huge file (a video passed as --config, say) is refused before it is read into memory.
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxFileBytes) {

@@ -17,4 +17,8 @@ void append_line_durably(const std::filesystem::path& path, std::string_view lin
 // Reads a whole file; a missing or unreadable file is a UserError naming it.
 std::string read_file(const std::filesystem::path& path);
 
+// A UserError naming `path` unless it is a regular file (or a symbolic link to one), saying what
+// it is instead: missing, a folder, a FIFO, a device... (a FIFO would block the read forever).
+void require_regular_file(const std::filesystem::path& path);
+
 }  // namespace forage

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
 namespace forage {
@@ -77,8 +78,7 @@ void LineWriter::commit() {
 }
 
 LineReader::LineReader(std::filesystem::path path) : path_(std::move(path)) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path_, ec)) fail("{}: no such file", path_.string());
+  require_regular_file(path_);
   gz_ = gzopen(path_.c_str(), "rb");  // reads uncompressed files transparently
   if (!gz_) fail("{}: cannot open: {}", path_.string(), std::strerror(errno));
   gzbuffer(gz_, 1 << 17);

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -79,6 +82,23 @@ TEST(Cli, BadFlagsAreClearErrors) {
   expect_user_error("run -a neatfa --set grow_nodes=10", "grow_nodes");
   expect_user_error("run --bogus", "bogus");
   expect_user_error("frobnicate", "frobnicate");
+}
+
+// What a path given as a file is, when it is not one: a folder or a FIFO is not "missing" (and
+// a FIFO must not block the read).
+TEST(Cli, AConfigThatIsNotAFileSaysWhatItIs) {
+  const std::string dir = ::testing::TempDir() + "cli-not-a-file";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  expect_user_error("run --config " + dir, dir + ": is a folder, not a file");
+  const std::string fifo = dir + "/fifo.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_user_error("run --config " + fifo, "fifo.toml: is a FIFO (named pipe), not a file");
+  expect_user_error("run --genome " + fifo + " -a neatfa", "is a FIFO");
+  expect_user_error("view " + fifo, "is a FIFO");
+  std::filesystem::create_symlink(dir + "/gone.toml", dir + "/link.toml");
+  expect_user_error("run --config " + dir + "/link.toml", "a symbolic link to nothing");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, BadConfigFilesAreClearErrors) {
