@@ -84,6 +84,29 @@ TEST(Cli, BadFlagsAreClearErrors) {
   expect_user_error("frobnicate", "frobnicate");
 }
 
+// A value typed on the command line is checked, never read as "the default": 0 threads, a
+// zero duration or an empty file name are errors, as out-of-range values are.
+TEST(Cli, TypedZerosAndEmptyValuesAreErrorsNotDefaults) {
+  expect_user_error("run --duration 0", "--duration: must be a positive number");
+  expect_user_error("bench --duration 0", "--duration");
+  for (const char* command : {"run", "compare", "experiment experiments/experiment3.toml",
+                              "evolve neatfa --config x.toml --out y", "neat xor"}) {
+    expect_user_error(std::string(command) + " --threads 0", "--threads");
+    expect_user_error(std::string(command) + " -j 1025", "--threads");
+  }
+  expect_user_error("neat xor --population 0", "--population");
+  for (const char* option : {"--config", "--params", "--genome", "--trace"}) {
+    expect_user_error(std::string("run ") + option + " ''",
+                      std::string(option) + ": must not be empty");
+  }
+  expect_user_error("run --trace-every 1", "--trace-every: needs --trace");
+  expect_user_error("evolve cpfa --config x.toml --out y --seed ''", "--seed");
+  expect_user_error("experiment experiments/experiment3.toml --out ''", "--out: must not be empty");
+  expect_user_error("compare --out ''", "--out: must not be empty");
+  expect_user_error("plot ''", "must not be empty");
+  expect_user_error("plot --pictures ''", "--pictures: must not be empty");
+}
+
 // What a path given as a file is, when it is not one: a folder or a FIFO is not "missing" (and
 // a FIFO must not block the read).
 TEST(Cli, AConfigThatIsNotAFileSaysWhatItIs) {

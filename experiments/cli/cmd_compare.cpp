@@ -3,13 +3,14 @@
 // and the figure written.
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/scenario.hpp"
+#include "experiments/cli/options.hpp"
 #include "experiments/runner/experiment_runner.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
@@ -25,7 +26,7 @@ namespace {
 struct CompareOptions {
   std::string out = "out/compare";
   std::string scale = "standard";
-  int threads = 0;
+  std::optional<int> threads;
   bool no_plot = false;
 };
 
@@ -49,7 +50,7 @@ void compare(const CompareOptions& o) {
   options.scale = o.scale;
   options.out = o.out;
   options.force = true;  // a comparison is cheap to redo: always fresh
-  auto backend = make_backend(checked_threads(o.threads));
+  auto backend = make_backend(backend_threads(o.threads));
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   print_table(options.out / "summary.csv");
@@ -65,9 +66,9 @@ void compare(const CompareOptions& o) {
 void add_compare_command(CLI::App& app) {
   auto opts = std::make_shared<CompareOptions>();
   CLI::App* c = app.add_subcommand("compare", "Compare CPFA, DDSA and NeatFA in the same arena (the main job)");
-  c->add_option("--out", opts->out, "Output folder")->capture_default_str();
+  c->add_option("--out", opts->out, "Output folder")->capture_default_str()->check(non_empty());
   c->add_option("--scale", opts->scale, "standard (10 full trials each) or smoke")->capture_default_str();
-  c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
+  add_threads_option(*c, opts->threads);
   c->add_flag("--no-plot", opts->no_plot, "Skip the figures");
   c->callback([opts] { compare(*opts); });
 }

@@ -1,13 +1,14 @@
 // forage evolve neatfa: evolves a NeatFA network with NEAT (algorithms/neatfa/neatfa_evolution.hpp).
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "algorithms/neatfa/neatfa_evolution.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/scenario.hpp"
+#include "experiments/cli/options.hpp"
 
 namespace forage::cli {
 namespace {
@@ -15,13 +16,13 @@ namespace {
 struct EvolveNeatfaOptions {
   std::string config;
   std::string out;
-  int threads = 0;
+  std::optional<int> threads;
   bool resume = false;
 };
 
 void evolve_neatfa(const EvolveNeatfaOptions& o) {
   const auto config = read_neatfa_evolution_config(read_file(o.config), o.config);
-  auto backend = make_backend(checked_threads(o.threads));
+  auto backend = make_backend(backend_threads(o.threads));
   install_stop_handlers();
   if (run_neatfa_evolution(config, o.out, *backend, o.resume) == RunOutcome::interrupted) {
     std::fprintf(stderr,
@@ -37,9 +38,11 @@ void evolve_neatfa(const EvolveNeatfaOptions& o) {
 void add_evolve_neatfa_command(CLI::App& evolve) {
   auto opts = std::make_shared<EvolveNeatfaOptions>();
   CLI::App* c = evolve.add_subcommand("neatfa", "Evolve a NeatFA network with NEAT");
-  c->add_option("--config", opts->config, "Evolution configuration (TOML)")->required();
-  c->add_option("--out", opts->out, "Output folder")->required();
-  c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
+  c->add_option("--config", opts->config, "Evolution configuration (TOML)")
+      ->required()
+      ->check(non_empty());
+  c->add_option("--out", opts->out, "Output folder")->required()->check(non_empty());
+  add_threads_option(*c, opts->threads);
   c->add_flag("--resume", opts->resume, "Continue the run in --out from its checkpoint");
   c->callback([opts] { evolve_neatfa(*opts); });
 }

@@ -1,11 +1,12 @@
 // forage experiment FILE: trains and evaluates everything an experiment definition says.
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "experiments/cli/commands.hpp"
-#include "experiments/cli/scenario.hpp"
+#include "experiments/cli/options.hpp"
 #include "experiments/runner/experiment_runner.hpp"
 
 namespace forage::cli {
@@ -15,7 +16,7 @@ struct ExperimentCliOptions {
   std::string file;
   std::string scale = "paper";
   std::string out;
-  int threads = 0;
+  std::optional<int> threads;
   bool resume = false;
   bool force = false;
 };
@@ -28,7 +29,7 @@ void experiment(const ExperimentCliOptions& o) {
   options.out = o.out.empty() ? "out/" + spec.name + "-" + o.scale : o.out;
   options.resume = o.resume;
   options.force = o.force;
-  auto backend = make_backend(checked_threads(o.threads));
+  auto backend = make_backend(backend_threads(o.threads));
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   std::printf("%s (%s scale): results in %s (trials.csv, summary.csv, manifest.json)\n",
@@ -40,10 +41,10 @@ void experiment(const ExperimentCliOptions& o) {
 void add_experiment_command(CLI::App& app) {
   auto opts = std::make_shared<ExperimentCliOptions>();
   CLI::App* c = app.add_subcommand("experiment", "Run an experiment definition (experiments/*.toml)");
-  c->add_option("file", opts->file, "Experiment definition (TOML)")->required();
+  c->add_option("file", opts->file, "Experiment definition (TOML)")->required()->check(non_empty());
   c->add_option("--scale", opts->scale, "Named budget: paper, smoke, or one the file defines")->capture_default_str();
-  c->add_option("--out", opts->out, "Output folder (default: out/NAME-SCALE)");
-  c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
+  c->add_option("--out", opts->out, "Output folder (default: out/NAME-SCALE)")->check(non_empty());
+  add_threads_option(*c, opts->threads);
   c->add_flag("--resume", opts->resume, "Continue an interrupted run in --out");
   c->add_flag("--force", opts->force, "Overwrite a finished run in --out");
   c->callback([opts] { experiment(*opts); });

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -11,20 +12,20 @@
 #include "algorithms/neatfa/neat/tasks/pole.hpp"
 #include "algorithms/neatfa/neat/tasks/xor.hpp"
 #include "common/limits.hpp"
-#include "common/parallel.hpp"
 #include "common/progress.hpp"
 #include "common/toml_reader.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/options.hpp"
 
 namespace forage::cli {
 namespace {
 
 struct BenchmarkOptions {
   int runs = 100;
-  int population = 0;  // 0: the task's config
+  std::optional<int> population;  // default: the task's config
   int generations = 100;
   uint64_t seed = 1;
-  int threads = default_thread_count();
+  std::optional<int> threads;
   std::string config_file;
   bool json = false;
 };
@@ -36,9 +37,9 @@ void add_common_options(CLI::App& cmd, BenchmarkOptions& o) {
   cmd.add_option("--generations", o.generations, "Generations before a run counts as failed")
       ->check(CLI::Range(1, kMaxGenerations));
   cmd.add_option("--seed", o.seed, "Master seed (run i uses a stream derived from it)");
-  cmd.add_option("--threads", o.threads, "Threads (runs are spread over them)")
-      ->check(CLI::Range(1, 1024));
-  cmd.add_option("--config", o.config_file, "TOML file of NEAT keys overriding the paper's");
+  add_threads_option(cmd, o.threads);
+  cmd.add_option("--config", o.config_file, "TOML file of NEAT keys overriding the paper's")
+      ->check(non_empty());
   cmd.add_flag("--json", o.json, "Print the summary as JSON");
 }
 
@@ -76,12 +77,12 @@ void run(const std::string& task_name, neat::Config config, const TaskFactory& m
     TomlReader reader = TomlReader::from_file(o.config_file);
     config = neat::read_config(reader, config);
   }
-  if (o.population > 0) config.population_size = o.population;
+  if (o.population) config.population_size = *o.population;
   config.validate();
   Progress progress("neat " + task_name, o.runs);
   const auto summary =
       neat::tasks::run_benchmark(config, make_task(config), o.runs, o.generations, o.seed,
-                                 o.threads, [&](int done) { progress.update(done); });
+                                 thread_count(o.threads), [&](int done) { progress.update(done); });
   progress.finish();
   print_summary(task_name, summary, o.json);
 }

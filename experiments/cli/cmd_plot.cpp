@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/options.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
 #define FORAGE_SOURCE_DIR "."
@@ -80,11 +81,13 @@ void add_plot_command(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto pictures = std::make_shared<std::string>();
   CLI::App* c = app.add_subcommand("plot", "Draw the paper's figures from experiment results");
-  c->add_option("dirs", *dirs, "Experiment output folders");
-  c->add_option("--out", *out, "Folder for the figures (default: the first folder's figures/)");
+  c->add_option("dirs", *dirs, "Experiment output folders")->check(non_empty());
+  c->add_option("--out", *out, "Folder for the figures (default: the first folder's figures/)")
+      ->check(non_empty());
   c->add_option("--pictures", *pictures,
                 "Also draw an overhead picture per algorithm and distribution, and the general "
-                "NeatFA network, into this folder");
+                "NeatFA network, into this folder")
+      ->check(non_empty());
   c->callback([dirs, out, pictures] {
     if (dirs->empty() && pictures->empty()) fail("plot: name experiment folders, or --pictures DIR");
     if (!dirs->empty()) plot_results(*dirs, *out);

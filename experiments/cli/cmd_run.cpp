@@ -1,6 +1,7 @@
 // forage run: K trials of one algorithm, a table or one JSON object.
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "common/limits.hpp"
 #include "common/stats.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/options.hpp"
 #include "experiments/cli/scenario.hpp"
 
 namespace forage::cli {
@@ -20,10 +22,10 @@ namespace {
 struct RunOptions {
   ScenarioOptions scenario;
   int trials = 1;
-  int threads = 0;
+  std::optional<int> threads;
   bool json = false;
   std::string trace_file;
-  int trace_every = 1;
+  std::optional<int> trace_every;  // needs --trace; default 1
 };
 
 // A traced run is one trial (the trace records a single world), run on this thread.
@@ -34,7 +36,7 @@ std::vector<TrialResult> run_traced(const RunOptions& o, const Scenario& sc,
   info.physics = sc.physics_name;
   info.trial_seed = specs[0].seed;
   info.pheromone_decay_per_s = sc.algorithm->pheromone_decay_per_s(sc.world);
-  info.sample_every = o.trace_every;
+  info.sample_every = o.trace_every.value_or(1);
   TraceWriter writer(o.trace_file, info);
   return run_batch(*sc.algorithm, sc.setup, specs, &writer);
 }
@@ -44,12 +46,12 @@ void run(const RunOptions& o) {
     fail("--trials: must be between 1 and {}, got {}", kMaxTrials, o.trials);
   }
   const int threads = thread_count(o.threads);
-  if (o.trace_file.empty() && o.trace_every != 1) fail("--trace-every: needs --trace FILE");
+  if (o.trace_file.empty() && o.trace_every) fail("--trace-every: needs --trace FILE");
   if (!o.trace_file.empty() && o.trials != 1) {
     fail("--trace: records one trial; use --trials 1 (got {})", o.trials);
   }
-  if (o.trace_every < 1 || o.trace_every > 1'000'000) {
-    fail("--trace-every: must be between 1 and 1000000 ticks, got {}", o.trace_every);
+  if (o.trace_every && (*o.trace_every < 1 || *o.trace_every > 1'000'000)) {
+    fail("--trace-every: must be between 1 and 1000000 ticks, got {}", *o.trace_every);
   }
   auto sc = resolve_scenario(o.scenario);
   std::vector<TrialSpec> specs;
@@ -123,12 +125,13 @@ void add_run_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand("run", "Run trials of one algorithm and print the results");
   opts->scenario.add_to(*c);
   c->add_option("--trials,-k", opts->trials, "Number of trials")->capture_default_str();
-  c->add_option("--threads,-j", opts->threads, "Threads (default: all cores)");
+  add_threads_option(*c, opts->threads);
   c->add_flag("--json", opts->json, "Print one JSON object instead of a table");
   c->add_option("--trace", opts->trace_file,
-                "Record the trial to FILE (JSON lines, gzip if it ends in .gz; needs --trials 1)");
-  c->add_option("--trace-every", opts->trace_every, "Trace: robot poses every K ticks")
-      ->capture_default_str();
+                "Record the trial to FILE (JSON lines, gzip if it ends in .gz; needs --trials 1)")
+      ->check(non_empty());
+  c->add_option("--trace-every", opts->trace_every,
+                "Trace: robot poses every K ticks (default: 1)");
   c->callback([opts] { run(*opts); });
 }
 

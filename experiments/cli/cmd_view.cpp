@@ -13,6 +13,7 @@
 #include "common/interrupt.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/http_server.hpp"
+#include "experiments/cli/options.hpp"
 
 namespace forage::cli {
 namespace {
@@ -90,7 +91,9 @@ void view(const ViewOptions& o) {
 void add_view_command(CLI::App& app) {
   auto opts = std::make_shared<ViewOptions>();
   CLI::App* c = app.add_subcommand("view", "Serve the replay viewer and a trace on 127.0.0.1");
-  c->add_option("trace", opts->trace_file, "Trace file (from forage run --trace)")->required();
+  c->add_option("trace", opts->trace_file, "Trace file (from forage run --trace)")
+      ->required()
+      ->check(non_empty());
   c->add_option("--port,-p", opts->port, "Port (0: any free port)")->capture_default_str();
   c->add_option("--viewer-dir", opts->viewer_dir, "The viewer's folder")->capture_default_str();
   c->callback([opts] { view(*opts); });

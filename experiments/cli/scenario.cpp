@@ -5,7 +5,7 @@
 
 #include "algorithms/registry.hpp"
 #include "common/error.hpp"
-#include "common/parallel.hpp"
+#include "experiments/cli/options.hpp"
 
 namespace forage::cli {
 
@@ -19,9 +19,12 @@ void ScenarioOptions::add_to(CLI::App& c) {
       ->capture_default_str();
   c.add_option("--duration", duration_s, "Trial length in simulated seconds (default: the world's, 1800)");
   c.add_option("--physics", physics, "Physics engine: kinematic or box2d")->capture_default_str();
-  c.add_option("--config", config_file, "World configuration file (TOML, a [world] table)");
-  c.add_option("--params", params_file, "Algorithm parameter file (CPFA: 7 parameters, TOML)");
-  c.add_option("--genome", genome_file, "Evolved network (NeatFA: genome JSON)");
+  c.add_option("--config", config_file, "World configuration file (TOML, a [world] table)")
+      ->check(non_empty());
+  c.add_option("--params", params_file, "Algorithm parameter file (CPFA: 7 parameters, TOML)")
+      ->check(non_empty());
+  c.add_option("--genome", genome_file, "Evolved network (NeatFA: genome JSON)")
+      ->check(non_empty());
   c.add_option("--set", settings, "Algorithm setting key=value (repeatable)");
 }
 
@@ -34,30 +37,19 @@ uint64_t parse_seed(const std::string& text, const std::string& flag) {
   return v;
 }
 
-int checked_threads(int requested) {
-  if (requested < 0 || requested > 1024) {
-    fail("--threads: must be between 0 and 1024, got {}", requested);
-  }
-  return requested;
-}
-
-int thread_count(int requested) {
-  return checked_threads(requested) > 0 ? requested : default_thread_count();
-}
-
 std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& o) {
   auto s = std::make_unique<Scenario>();
   if (!o.config_file.empty()) s->world = load_world_config(o.config_file);
-  if (o.duration_s != 0.0) {
-    if (!(o.duration_s > 0) || !std::isfinite(o.duration_s)) {
-      fail("--duration: must be a positive number of seconds, got {}", o.duration_s);
+  if (o.duration_s) {
+    if (!(*o.duration_s > 0) || !std::isfinite(*o.duration_s)) {
+      fail("--duration: must be a positive number of seconds, got {}", *o.duration_s);
     }
-    s->world.duration_s = o.duration_s;
+    s->world.duration_s = *o.duration_s;
   }
-  if (!(o.duration_s >= 0) || o.duration_s > kMaxDurationS ||
+  if (s->world.duration_s > kMaxDurationS ||
       s->world.duration_s * s->world.ticks_per_second > kMaxTicks) {
     fail("--duration: must be at most {:g} s and {:g} ticks, got {} s", kMaxDurationS, kMaxTicks,
-         o.duration_s);
+         s->world.duration_s);
   }
   if (o.robots < 1 || o.robots > kMaxRobots) {
     fail("--robots: must be between 1 and {}, got {}", kMaxRobots, o.robots);

@@ -3,6 +3,7 @@
 // `bench` and the other commands that run trials, and their validation.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,9 @@ struct ScenarioOptions {
   std::string distribution = "semi-clustered";
   int robots = 6;
   std::string seed = "1";
-  double duration_s = 0.0;  // 0: the world's duration
+  std::optional<double> duration_s;  // default: the world's
   std::string physics = "kinematic";
-  std::string config_file;
+  std::string config_file;  // empty: none (an empty value given is refused)
   std::string params_file;
   std::string genome_file;
   std::vector<std::string> settings;  // key=value
@@ -44,10 +45,5 @@ struct Scenario {
 std::unique_ptr<Scenario> resolve_scenario(const ScenarioOptions& options);
 
 uint64_t parse_seed(const std::string& text, const std::string& flag);
-
-// The --threads value checked: out of [0, 1024] is a UserError; 0 means every core.
-int checked_threads(int requested);
-// The --threads value resolved to a count.
-int thread_count(int requested);
 
 }  // namespace forage::cli
