@@ -31,7 +31,13 @@ void experiment(const ExperimentCliOptions& o) {
   options.force = o.force;
   auto backend = make_backend(backend_threads(o.threads));
   install_stop_handlers();
-  if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
+  const ExperimentOutcome outcome = run_experiment(spec, options, *backend);
+  if (outcome == ExperimentOutcome::interrupted) std::exit(130);
+  if (outcome == ExperimentOutcome::complete) {
+    std::printf("%s (%s scale): already complete in %s; nothing to do (--force runs it again)\n",
+                spec.name.c_str(), o.scale.c_str(), options.out.string().c_str());
+    return;
+  }
   std::printf("%s (%s scale): results in %s (trials.csv, summary.csv, manifest.json)\n",
               spec.name.c_str(), o.scale.c_str(), options.out.string().c_str());
 }
@@ -45,7 +51,8 @@ void add_experiment_command(CLI::App& app) {
   c->add_option("--scale", opts->scale, "Named budget: paper, smoke, or one the file defines")->capture_default_str();
   c->add_option("--out", opts->out, "Output folder (default: out/NAME-SCALE)")->check(non_empty());
   add_threads_option(*c, opts->threads);
-  c->add_flag("--resume", opts->resume, "Continue an interrupted run in --out");
+  c->add_flag("--resume", opts->resume,
+              "Continue an interrupted run in --out (a finished one: nothing to do)");
   c->add_flag("--force", opts->force, "Overwrite a finished run in --out");
   c->callback([opts] { experiment(*opts); });
 }

@@ -26,6 +26,7 @@
 #include "common/progress.hpp"
 #include "common/rng.hpp"
 #include "common/stats.hpp"
+#include "experiments/runner/experiment_inputs.hpp"
 #include "experiments/runner/trial_job.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
@@ -96,15 +97,6 @@ std::vector<Variant> variants_of(const ControllerSpec& c, const fs::path& contro
     }
   }
   return out;
-}
-
-// The [world] table of the experiment with the scale's trial length: the training configs'.
-toml::table world_table(const ExperimentSpec& spec, const Budget& b) {
-  toml::table world;
-  const toml::table root = toml::parse(spec.text, spec.source);
-  if (const toml::table* w = root["world"].as_table()) world = *w;
-  world.insert_or_assign("duration_s", b.duration_s);
-  return world;
 }
 
 std::string to_text(const toml::table& t) {
@@ -346,24 +338,23 @@ std::string git_commit() {
   return s.empty() ? "unknown" : s;
 }
 
-void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
+// Makes --out ready to run in; returns false when it holds this very run, finished, and
+// --resume asked to continue it: there is nothing to do (a requeued cluster job relies on that).
+bool prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
   const fs::path manifest = o.out / "manifest.json";
   std::error_code ec;
   const bool exists = fs::exists(o.out, ec) && !fs::is_empty(o.out, ec);
-  if (exists && fs::exists(manifest)) {
+  if (exists && fs::exists(manifest) && !o.force) {
     const auto j = nlohmann::json::parse(read_file(manifest), nullptr, false);
-    const bool finished = !j.is_discarded() && j.value("finished", false);
-    if (o.force) {
-      fs::remove_all(o.out);
-    } else if (finished) {
+    const bool finished = j.is_object() && j.value("finished", false);
+    if (!o.resume && finished) {
       fail("{}: holds a finished experiment; pass --force to run it again", o.out.string());
     } else if (!o.resume) {
       fail("{}: holds an unfinished run; pass --resume to continue it (or --force to restart)",
            o.out.string());
-    } else if (j.is_discarded() || j.value("text", "") != spec.text ||
-               j.value("scale", "") != o.scale) {
-      fail("{}: the unfinished run used another experiment file or scale", o.out.string());
     }
+    check_same_inputs(spec, o.scale, j, manifest.string());
+    if (finished) return false;
   } else if (exists && !o.force) {
     fail("{}: is not empty and holds no experiment; choose another --out", o.out.string());
   } else if (exists) {
@@ -371,6 +362,7 @@ void prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
   }
   fs::create_directories(o.out / "evaluations", ec);
   if (ec) fail("{}: cannot create: {}", o.out.string(), ec.message());
+  return true;
 }
 
 }  // namespace
@@ -444,7 +436,7 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
              e.from_experiment.empty() ? spec.name : e.from_experiment);
     }
   }
-  prepare_folder(spec, o);
+  if (!prepare_folder(spec, o)) return ExperimentOutcome::complete;
   const auto start = std::chrono::steady_clock::now();
 
   ordered_json manifest{{"experiment", spec.name},

@@ -9,7 +9,8 @@
 //   summary.csv              mean, standard deviation and count per group
 //   manifest.json            git commit, experiment file, scale, budget, seeds, wall time
 // Every stage that finished is skipped on --resume, so an interrupted run loses at most the
-// generation in progress; a finished folder is never overwritten without --force.
+// generation in progress; a finished folder is never overwritten without --force. A resumed
+// run must have the inputs of the run it continues (experiment_inputs.hpp).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,7 +27,8 @@ struct ExperimentOptions {
   bool force = false;
 };
 
-enum class ExperimentOutcome { finished, interrupted };
+// complete: --resume found the run already finished (with the same inputs) and did nothing.
+enum class ExperimentOutcome { finished, interrupted, complete };
 
 // The fields of one row of the tidy CSVs (they hold no quoted fields).
 std::vector<std::string> split_csv_row(const std::string& line);
