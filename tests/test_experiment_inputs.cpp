@@ -134,8 +134,10 @@ TEST_F(Resume, RefusesChangedInputsNamingTheDifference) {
 }
 
 TEST_F(Resume, ADamagedManifestIsAClearError) {
-  write_file_atomically(out_ / "manifest.json", "{\"finished\": false}\n");
-  expect_refused(kTiny, "manifest.json: not an experiment's manifest");
+  for (const char* manifest : {"{\"finished\": false}", "{\"finished\": \"yes\"}", "[1]"}) {
+    write_file_atomically(out_ / "manifest.json", manifest);
+    expect_refused(kTiny, "manifest.json: not an experiment's manifest");
+  }
 }
 
 // The command line: a requeued cluster job resumes a finished run and exits 0.

@@ -346,7 +346,7 @@ bool prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
   const bool exists = fs::exists(o.out, ec) && !fs::is_empty(o.out, ec);
   if (exists && fs::exists(manifest) && !o.force) {
     const auto j = nlohmann::json::parse(read_file(manifest), nullptr, false);
-    const bool finished = j.is_object() && j.value("finished", false);
+    const bool finished = j.is_object() && j.contains("finished") && j["finished"] == true;
     if (!o.resume && finished) {
       fail("{}: holds a finished experiment; pass --force to run it again", o.out.string());
     } else if (!o.resume) {
