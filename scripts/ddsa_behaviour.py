@@ -2,7 +2,7 @@
 """DDSA across swarm sizes and distributions (issue 9): percent collected (mean, sd over the
 trials) and seeds delivered per robot, as a markdown table on stdout.
 
-    scripts/ddsa_behaviour.py [--trials 10] [--seed 1] [--set key=value ...]
+    scripts/ddsa_behaviour.py [--trials 10] [--seed 1] [--set key=value ...] [--forage PATH]
 
 Every trial's seed is derived from the master seed (`forage run --seed`), so the table is
 reproducible; extra --set options are passed to the algorithm.
@@ -17,8 +17,8 @@ DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
 FORAGE = pathlib.Path(__file__).resolve().parent.parent / "forage"
 
 
-def run(distribution, robots, trials, seed, settings):
-    cmd = [str(FORAGE), "run", "--algorithm", "ddsa", "--distribution", distribution,
+def run(forage, distribution, robots, trials, seed, settings):
+    cmd = [str(forage), "run", "--algorithm", "ddsa", "--distribution", distribution,
            "--robots", str(robots), "--trials", str(trials), "--seed", str(seed), "--json"]
     for s in settings:
         cmd += ["--set", s]
@@ -30,6 +30,7 @@ def main():
     ap.add_argument("--trials", type=int, default=10)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--set", dest="settings", action="append", default=[])
+    ap.add_argument("--forage", default=str(FORAGE), help="the forage binary (default: ./forage)")
     args = ap.parse_args()
     header = "| robots | " + " | ".join(
         f"{d}: % collected | {d}: per robot" for d in DISTRIBUTIONS) + " |"
@@ -38,7 +39,7 @@ def main():
     for n in SIZES:
         cells = []
         for d in DISTRIBUTIONS:
-            j = run(d, n, args.trials, args.seed, args.settings)
+            j = run(args.forage, d, n, args.trials, args.seed, args.settings)
             cells.append(f"{j['percent_collected_mean']:.1f} ± {j['percent_collected_std']:.1f}")
             cells.append(f"{j['seeds_collected_mean'] / n:.1f}")
         print(f"| {n} | " + " | ".join(cells) + " |", flush=True)

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -79,6 +82,46 @@ TEST(Cli, BadFlagsAreClearErrors) {
   expect_user_error("run -a neatfa --set grow_nodes=10", "grow_nodes");
   expect_user_error("run --bogus", "bogus");
   expect_user_error("frobnicate", "frobnicate");
+}
+
+// A value typed on the command line is checked, never read as "the default": 0 threads, a
+// zero duration or an empty file name are errors, as out-of-range values are.
+TEST(Cli, TypedZerosAndEmptyValuesAreErrorsNotDefaults) {
+  expect_user_error("run --duration 0", "--duration: must be a positive number");
+  expect_user_error("bench --duration 0", "--duration");
+  for (const char* command : {"run", "compare", "experiment experiments/experiment3.toml",
+                              "evolve neatfa --config x.toml --out y", "neat xor"}) {
+    expect_user_error(std::string(command) + " --threads 0", "--threads");
+    expect_user_error(std::string(command) + " -j 1025", "--threads");
+  }
+  expect_user_error("neat xor --population 0", "--population");
+  for (const char* option : {"--config", "--params", "--genome", "--trace"}) {
+    expect_user_error(std::string("run ") + option + " ''",
+                      std::string(option) + ": must not be empty");
+  }
+  expect_user_error("run --trace-every 1", "--trace-every: needs --trace");
+  expect_user_error("evolve cpfa --config x.toml --out y --seed ''", "--seed");
+  expect_user_error("experiment experiments/experiment3.toml --out ''", "--out: must not be empty");
+  expect_user_error("compare --out ''", "--out: must not be empty");
+  expect_user_error("plot ''", "must not be empty");
+  expect_user_error("plot --pictures ''", "--pictures: must not be empty");
+}
+
+// What a path given as a file is, when it is not one: a folder or a FIFO is not "missing" (and
+// a FIFO must not block the read).
+TEST(Cli, AConfigThatIsNotAFileSaysWhatItIs) {
+  const std::string dir = ::testing::TempDir() + "cli-not-a-file";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  expect_user_error("run --config " + dir, dir + ": is a folder, not a file");
+  const std::string fifo = dir + "/fifo.toml";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_user_error("run --config " + fifo, "fifo.toml: is a FIFO (named pipe), not a file");
+  expect_user_error("run --genome " + fifo + " -a neatfa", "is a FIFO");
+  expect_user_error("view " + fifo, "is a FIFO");
+  std::filesystem::create_symlink(dir + "/gone.toml", dir + "/link.toml");
+  expect_user_error("run --config " + dir + "/link.toml", "a symbolic link to nothing");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, BadConfigFilesAreClearErrors) {
