@@ -3,9 +3,12 @@
 // which vanish once the weight falls to the minimum. All markers of a field share one decay
 // rate, so they expire in the order they were laid: the field is a queue, and each grid cell
 // links its markers newest first, so a look-up stops at the first expired one. A cell whose
-// newest marker expires is empty, and look-ups skip it. Refreshing a marker (reinforcement)
-// keeps that order: the marker is laid anew at the back of the queue and its old entry stays
-// behind as a tombstone (weight 0, never found) until it reaches the front.
+// newest marker expires is empty, and look-ups skip it. Reinforcement keeps that order cheaply:
+// a refresh only resets the marker's birth tick; when the marker reaches the front of the queue
+// at the end of the life it was queued with, it is queued again (under a new serial, queued at
+// that tick) with the birth of its last refresh instead of expiring. A marker refreshed every
+// tick so costs one requeue per lifetime. A requeued marker can die (by its birth) before it
+// reaches the front again: look-ups and refreshes skip markers past their life by age.
 #include <cstdint>
 #include <vector>
 
@@ -22,10 +25,8 @@ class PheromoneField {
   void lay(Vec2 position, int64_t tick);
   // Resets every live marker within `radius` of p to weight 1 at `tick`; returns how many.
   int refresh_within(Vec2 p, double radius, int64_t tick);
-  // The serials that became tombstones since the last clear_refreshed() (for traces).
-  const std::vector<int64_t>& refreshed_serials() const { return refreshed_serials_; }
-  void clear_refreshed() { refreshed_serials_.clear(); }
-  // Drops the markers whose weight at `tick` is at most the minimum weight.
+  // Drops the markers whose weight at `tick` is at most the minimum weight (and requeues the
+  // refreshed ones whose queued life ended).
   void expire(int64_t tick);
   // Whether a live marker lies within `radius` of p. `hint`, if given, holds the serial of a
   // marker a similar query found before (or -1), tried first: a robot near a marker one tick is
@@ -33,12 +34,12 @@ class PheromoneField {
   // same with or without it.
   bool any_within(Vec2 p, double radius, int64_t* hint = nullptr) const;
 
-  // The markers not yet expired, oldest first: index k in [0, size()). Refreshed markers leave
-  // tombstones among them (alive(k) false, weight 0); live_count() counts the others.
+  // The markers in the queue: index k in [0, size()). All are alive (alive(k)) unless a requeued
+  // one died before reaching the front again (only reinforced markers are ever requeued).
   std::size_t size() const { return markers_.size() - first_live_; }
-  std::size_t live_count() const { return size() - tombstones_; }
-  bool alive(std::size_t k) const { return !markers_[first_live_ + k].refreshed; }
+  bool alive(std::size_t k) const { return alive(markers_[first_live_ + k]); }
   Vec2 position(std::size_t k) const { return markers_[first_live_ + k].position; }
+  // The tick of its laying or last refresh (its weight is 1 then).
   int64_t birth_tick(std::size_t k) const { return markers_[first_live_ + k].birth_tick; }
   double weight(std::size_t k, int64_t tick) const;
   // Serial number of marker k: unique for the trial, in laying order (for traces).
@@ -52,10 +53,12 @@ class PheromoneField {
   struct Marker {
     Vec2 position;
     int64_t birth_tick;
+    int64_t queued_tick;    // its birth when it was queued: queue order is by this
     int64_t older_in_cell;  // serial of the next older marker in the same cell, or -1
     int cell;
-    bool refreshed;  // a tombstone: laid anew later in the queue
   };
+  void enqueue(Vec2 position, int64_t birth_tick, int64_t queued_tick);
+  bool alive(const Marker& m) const { return now_ - m.birth_tick < lifetime_ticks_; }
   Marker& at_serial(int64_t s) { return markers_[static_cast<std::size_t>(s - base_serial_)]; }
   const Marker& at_serial(int64_t s) const {
     return markers_[static_cast<std::size_t>(s - base_serial_)];
@@ -68,9 +71,8 @@ class PheromoneField {
   std::vector<Marker> markers_;
   std::size_t first_live_ = 0;
   int64_t base_serial_ = 0;  // serial of markers_[0]
-  std::size_t tombstones_ = 0;  // among the markers from first_live_ on
-  std::vector<Vec2> refreshed_scratch_;
-  std::vector<int64_t> refreshed_serials_;
+  std::vector<Marker> requeue_;  // expire()'s scratch
+  int64_t now_ = 0;              // the tick of the last expire()
   double decay_per_tick_ = 0.0;
   int64_t lifetime_ticks_ = INT64_MAX;
 };

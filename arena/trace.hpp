@@ -13,7 +13,7 @@
 
 namespace forage {
 
-inline constexpr int kTraceVersion = 2;  // 2 added "refreshed" records; 1 is still read
+inline constexpr int kTraceVersion = 1;
 
 // What a trace records that the World does not know.
 struct TraceInfo {

@@ -2,7 +2,6 @@
 // its fields' types and ranges and against what came before (a delivery needs a pickup, totals
 // must match the events), so that a truncated, corrupted or hand-edited file is an error that
 // names the line, never a wrong picture.
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -111,9 +110,9 @@ class TraceParser {
       r.error("not a forage trace (expected \"format\": \"forage-trace\" in the first line)");
     }
     const int64_t version = r.integer("version", 0, std::numeric_limits<int32_t>::max());
-    if (version < 1 || version > kTraceVersion) {
-      r.error("trace format version {} is not supported (this forage reads versions 1 to {})",
-              version, kTraceVersion);
+    if (version != kTraceVersion) {
+      r.error("trace format version {} is not supported (this forage reads version {})", version,
+              kTraceVersion);
     }
     TraceHeader& h = t_.header;
     h.algorithm = r.string("algorithm");
@@ -156,8 +155,6 @@ class TraceParser {
       laid(r, tick);
     } else if (type == "expired") {
       expired(r, tick);
-    } else if (type == "refreshed") {
-      refreshed(r, tick);
     } else if (type == "second") {
       second(r, tick);
     } else if (type == "end") {
@@ -259,23 +256,10 @@ class TraceParser {
     if (first + count > laid_end_)
       r.error("serials up to {} expire but were never laid", first + count - 1);
     expired_end_ = first + count;
-    // Serials skipped by "laid" lived under a tick and have no entry; refreshed ones are gone.
+    // Serials skipped by "laid" lived under a tick and have no entry.
     while (next_to_expire_ < t_.pheromones.size() &&
            t_.pheromones[next_to_expire_].serial < expired_end_) {
-      int64_t& gone = t_.pheromones[next_to_expire_++].expired_tick;
-      if (gone < 0) gone = tick;
-    }
-  }
-
-  // A marker reinforced (laid anew under a new serial): its old serial is gone from this tick.
-  void refreshed(const Record& r, int64_t tick) {
-    for (const int64_t s : r.integers<int64_t>("serials", 0, kMaxTick * 1'000'000, -1)) {
-      auto it = std::lower_bound(t_.pheromones.begin(), t_.pheromones.end(), s,
-                                 [](const TracePheromone& p, int64_t v) { return p.serial < v; });
-      if (s < expired_end_ || it == t_.pheromones.end() || it->serial != s || it->expired_tick >= 0) {
-        r.error("pheromone {} is refreshed but is not alive", s);
-      }
-      it->expired_tick = tick;
+      t_.pheromones[next_to_expire_++].expired_tick = tick;
     }
   }
 

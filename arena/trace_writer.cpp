@@ -161,12 +161,6 @@ void TraceWriter::write_seed_events(const World& world) {
 
 void TraceWriter::write_pheromones(const World& world) {
   const PheromoneField& field = world.pheromones();
-  if (!field.refreshed_serials().empty()) {
-    out_.write_line(Json{{"type", "refreshed"},
-                         {"tick", world.tick()},
-                         {"serials", field.refreshed_serials()}}
-                        .dump());
-  }
   const int64_t oldest_live = field.size() > 0 ? field.serial(0) : field.laid_total();
   // A marker laid and expired within one step (a lifetime under a tick) is never seen alive:
   // its serial is skipped by "laid" and covered by "expired".
@@ -208,7 +202,7 @@ void TraceWriter::write_second(const World& world) {
                        {"pickups", world.pickups()},
                        {"deliveries", world.deliveries()},
                        {"carried", world.carried_count()},
-                       {"pheromones", static_cast<int64_t>(world.pheromones().live_count())},
+                       {"pheromones", static_cast<int64_t>(world.pheromones().size())},
                        {"fitness", world.fitness()}}
                       .dump());
 }

@@ -144,7 +144,6 @@ void World::index_robots() {
 
 void World::lay_pheromones(std::span<const RobotCommand> commands) {
   const WorldConfig& c = *config_;
-  pheromones_.clear_refreshed();
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     const RobotCommand& command = commands[i];
     if (command.lay == LayPheromone::here) {

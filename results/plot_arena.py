@@ -81,7 +81,7 @@ def read_trace(path):
     head = Record(path, 1, lines[0])
     if head.obj.get("format") != "forage-trace":
         raise UserError(f'{head.where}: not a forage trace (expected "format": "forage-trace")')
-    if head.get("version", "int") not in (1, 2):
+    if head.get("version", "int") != 1:
         raise UserError(f"{head.where}: trace format version {head.obj['version']} is not supported")
     robots = head.get("robots", "int")
     seeds = head.get("seeds", "ints")
@@ -133,9 +133,6 @@ def read_trace(path):
         elif kind == "expired":
             first, count = r.get("first_serial", "int"), r.get("count", "int")
             for serial in range(first, first + count):
-                t["expired_tick"].setdefault(serial, tick)
-        elif kind == "refreshed":  # reinforced markers: their old serials are gone
-            for serial in r.get("serials", "ints"):
                 t["expired_tick"][serial] = tick
         elif kind == "end":
             t["end"] = r.get("result", "object")

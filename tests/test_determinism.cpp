@@ -27,7 +27,6 @@ class StateHash : public TrialObserver {
     }
     for (int s = 0; s < w.seed_count(); ++s) mix(static_cast<uint64_t>(w.seed_state(s)));
     for (std::size_t k = 0; k < w.pheromones().size(); ++k) {
-      if (!w.pheromones().alive(k)) continue;
       mix(w.pheromones().position(k).x);
       mix(static_cast<uint64_t>(w.pheromones().birth_tick(k)));
     }
@@ -78,8 +77,8 @@ TEST(Determinism, GoldenTrialHashes) {
       {"ddsa", PhysicsKind::box2d, PickupRules::equal, 0xa5f4946e8d2351fbULL},
       {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 0x7aab5cb139c97751ULL},
       {"cpfa", PhysicsKind::box2d, PickupRules::equal, 0x2c597ab2c3f5e75cULL},
-      {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 0x896c855dbcf25089ULL},
-      {"neatfa", PhysicsKind::box2d, PickupRules::equal, 0x41698e76cfb0a0d9ULL},
+      {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 0xe0e77911cbd2a2caULL},
+      {"neatfa", PhysicsKind::box2d, PickupRules::equal, 0xf4fb68f926122146ULL},
       {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 0x45bcd1d65562e794ULL},
       {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 0x4d8a8b6f3cec1f96ULL},
   };

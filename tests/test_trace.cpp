@@ -62,7 +62,7 @@ class Recorder final : public TrialObserver {
   }
   void on_tick(int t, const World& w, const SwarmController& c) override {
     writer_.on_tick(t, w, c);
-    live_pheromones = static_cast<int64_t>(w.pheromones().live_count());
+    live_pheromones = static_cast<int64_t>(w.pheromones().size());
     laid_pheromones = w.pheromones().laid_total();
   }
   void on_end(int t, const World& w, const TrialResult& r) override {
@@ -240,9 +240,11 @@ TEST(Trace, RecordsPheromonesLaidAndExpired) {
   EXPECT_EQ(t.seconds.back().pheromones, recorder.live_pheromones);
 }
 
-// Reinforced markers (SPEC 1) leave the trace under their old serial when refreshed: the
-// reader's live markers are the world's at every second.
-TEST(Trace, RecordsReinforcedPheromonesAsRefreshed) {
+// Reinforced markers (SPEC 1): a marker refreshed during its queued life expires under its old
+// serial at that life's end and is laid again under a new serial with the birth of its last
+// refresh (earlier than the serial before it); none expires early. The reader's markers are
+// the world's queue.
+TEST(Trace, RecordsReinforcedPheromonesAsRequeued) {
   TraceFixture f;
   f.world.pheromone_decay_per_s = 1.0;
   f.world.duration_s = 30;
@@ -255,12 +257,16 @@ TEST(Trace, RecordsReinforcedPheromonesAsRefreshed) {
   const TrialSpec spec{5, &f.world.distribution("random")};
   run_batch(*f.algorithm, setup, std::span(&spec, 1), &recorder);
   const Trace t = read_trace(path);
-  int64_t live = 0, early = 0;
-  for (const TracePheromone& p : t.pheromones) {
+  int64_t live = 0, requeued = 0;
+  for (std::size_t k = 0; k < t.pheromones.size(); ++k) {
+    const TracePheromone& p = t.pheromones[k];
     if (p.expired_tick < 0) ++live;
-    if (p.expired_tick >= 0 && p.expired_tick - p.birth_tick < 111) ++early;  // refreshed
+    if (p.expired_tick >= 0) {
+      EXPECT_GE(p.expired_tick - p.birth_tick, 111) << "serial " << p.serial;
+    }
+    if (k > 0 && p.birth_tick < t.pheromones[k - 1].birth_tick) ++requeued;
   }
-  EXPECT_GT(early, 0) << "nothing was refreshed";
+  EXPECT_GT(requeued, 0) << "nothing was requeued";
   EXPECT_EQ(live, recorder.live_pheromones);
   EXPECT_EQ(t.seconds.back().pheromones, recorder.live_pheromones);
 }
@@ -374,9 +380,9 @@ TEST_F(MalformedTrace, MissingOrEmptyOrBinary) {
 TEST_F(MalformedTrace, WrongVersionOrTypes) {
   const std::string header = (*good_)[0];
   expect_rejected(
-      edited("v3.jsonl", 0,
-             std::string(header).replace(header.find("\"version\":2"), 11, "\"version\":3")),
-      "line 1: trace format version 3 is not supported");
+      edited("v2.jsonl", 0,
+             std::string(header).replace(header.find("\"version\":1"), 11, "\"version\":2")),
+      "line 1: trace format version 2 is not supported");
   expect_rejected(
       edited("robots.jsonl", 0,
              std::string(header).replace(header.find("\"robots\":10"), 11, "\"robots\":\"10\"")),

@@ -112,11 +112,11 @@ TEST(Pheromones, LayingHereRespectsTheClearance) {
   std::vector<RobotCommand> lay{{0.16, 0.16, LayPheromone::here, {}}};
   for (int t = 0; t < 10; ++t) w->step(lay);  // 0.1 m of driving
   // Laid at x = 1.00 and 1.06: at 1.05 the first marker is still within 0.05 m.
-  EXPECT_EQ(w->pheromones().live_count(), 2u);
+  EXPECT_EQ(w->pheromones().size(), 2u);
   std::vector<RobotCommand> at{{0, 0, LayPheromone::at_point, {3, 3}}};
   w->step(at);
   w->step(at);  // at_point ignores the clearance (CPFA marks remembered sites)
-  EXPECT_EQ(w->pheromones().live_count(), 4u);
+  EXPECT_EQ(w->pheromones().size(), 4u);
 }
 
 // SPEC 1: a robot laying "here" resets every marker within 0.09 m to weight 1 (the original
@@ -138,7 +138,7 @@ TEST(Pheromones, LayingHereReinforcesMarkersWithinTheRefreshRadius) {
   auto weight_at = [&](Vec2 p) {
     double best = 0;
     for (std::size_t k = 0; k < f.size(); ++k) {
-      if (f.alive(k) && distance(f.position(k), p) < 1e-12) best = std::max(best, f.weight(k, w->tick()));
+      if (distance(f.position(k), p) < 1e-12) best = std::max(best, f.weight(k, w->tick()));
     }
     return best;
   };
@@ -161,23 +161,32 @@ TEST(Pheromones, LayingHereReinforcesMarkersWithinTheRefreshRadius) {
   EXPECT_FALSE(v->pheromones().any_within({1.08, 1.01}, 0.02));
 }
 
-TEST(Pheromones, ARefreshedMarkerLeavesATombstoneThatIsNeverFound) {
+// A refresh resets the marker's birth in place; at the end of the life it was queued with, the
+// marker is queued again (a new serial) with the birth of its last refresh instead of expiring.
+TEST(Pheromones, ARefreshedMarkerIsRequeuedAtTheEndOfItsQueuedLife) {
   PheromoneField f(5.0, 0.0382, 0.001, 16);
   f.lay({1, 1}, 0);
   f.lay({3, 3}, 0);
   EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100), 1);
   EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100), 0);  // already weight 1 this tick
-  EXPECT_EQ(f.size(), 3u);
-  EXPECT_EQ(f.live_count(), 2u);
-  EXPECT_FALSE(f.alive(0));
-  EXPECT_EQ(f.weight(0, 100), 0.0);
-  EXPECT_EQ(f.weight(2, 100), 1.0);
-  EXPECT_EQ(f.position(2), (Vec2{1, 1}));
-  f.expire(f.lifetime_ticks());  // the tombstone and the unrefreshed marker go
-  EXPECT_EQ(f.size(), 1u);
-  EXPECT_EQ(f.live_count(), 1u);
+  EXPECT_EQ(f.size(), 2u);
+  EXPECT_EQ(f.weight(0, 100), 1.0);
+  const int64_t life = f.lifetime_ticks();
+  f.expire(life);  // (3, 3) expires; (1, 1) is requeued with its birth of tick 100
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_EQ(f.position(0), (Vec2{1, 1}));
+  EXPECT_EQ(f.birth_tick(0), 100);
+  EXPECT_EQ(f.serial(0), 2);
   EXPECT_TRUE(f.any_within({1, 1}, 0.01));
   EXPECT_FALSE(f.any_within({3, 3}, 0.01));
+  f.expire(100 + life - 1);
+  EXPECT_EQ(f.size(), 1u);
+  f.expire(100 + life);  // dead by its birth, though queued until its queued life ends
+  EXPECT_FALSE(f.alive(0));
+  EXPECT_FALSE(f.any_within({1, 1}, 0.01));
+  EXPECT_EQ(f.refresh_within({1, 1}, 0.09, 100 + life), 0);  // the dead are not revived
+  f.expire(2 * life);
+  EXPECT_EQ(f.size(), 0u);
 }
 
 // SPEC 1 pickup: a seed whose centre is within the pickup radius (0.09 m under `equal`) is

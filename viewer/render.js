@@ -106,13 +106,12 @@ const ForageRender = (() => {
 
     drawPheromones(tick) {
       const t = this.trace, ph = t.pheromones, h = t.header;
-      const hi = ForageTrace.countAtMost(ph.laid, tick), lo = ForageTrace.countAtMost(ph.dequeued, tick);
+      const hi = ForageTrace.countAtMost(ph.laid, tick), lo = ForageTrace.countAtMost(ph.expired, tick);
       if (hi <= lo) return;
       const c = this.ctx, r = Math.max(1.2, 0.02 * this.scale);
       const decayPerTick = h.pheromoneDecayPerS / h.ticksPerSecond;
       const bands = Array.from({length: ALPHA_BANDS}, () => new Path2D());
       for (let k = lo; k < hi; ++k) {
-        if (ph.expired[k] <= tick) continue;  // refreshed: its new serial is drawn instead
         const w = Math.exp(-decayPerTick * (tick - ph.birth[k]));
         const band = Math.min(ALPHA_BANDS - 1, Math.floor(w * ALPHA_BANDS));
         // Squares: thousands of markers a frame, and at this size they look round anyway.

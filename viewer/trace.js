@@ -66,7 +66,7 @@ const ForageTrace = (() => {
       c.fail('not a forage trace (expected "format": "forage-trace" in the first line)');
     }
     const version = c.int('version', 0, 1e9);
-    if (version < 1 || version > 2) c.fail(`trace format version ${version} is not supported (this viewer reads 1 and 2)`);
+    if (version !== 1) c.fail(`trace format version ${version} is not supported (this viewer reads 1)`);
     const h = {
       algorithm: c.str('algorithm'),
       distribution: c.str('distribution'),
@@ -142,7 +142,7 @@ const ForageTrace = (() => {
     const carrier = new Int32Array(seedCount).fill(-1);
     const deliveries = [], pickups = [];
     const ph = {x: new IntColumn(), y: new IntColumn(), birth: new IntColumn(),
-                laid: new IntColumn(), expired: new IntColumn(), dequeued: new IntColumn()};
+                laid: new IntColumn(), expired: new IntColumn()};
     let serialBase = -1;  // serial of the first pheromone in the columns
     let samples = 0, lastTick = 0, result = null;
     let currentCarrying = null, currentState = null;
@@ -195,30 +195,20 @@ const ForageTrace = (() => {
         // Serials skipped (markers that lived under a tick) get an entry that is never live.
         while (serialBase + ph.x.length < first) {
           ph.x.push(0); ph.y.push(0); ph.birth.push(birth); ph.laid.push(tick); ph.expired.push(tick);
-          ph.dequeued.push(tick);
         }
         if (serialBase + ph.x.length !== first) c.fail(`pheromone serial ${first} was already laid`);
         for (let k = 0; k < xy.length; k += 2) {
           ph.x.push(xy[k]); ph.y.push(xy[k + 1]); ph.birth.push(birth); ph.laid.push(tick);
-          ph.expired.push(NONE); ph.dequeued.push(NONE);
+          ph.expired.push(NONE);
         }
       } else if (type === 'expired') {
         const first = c.int('first_serial', 0, Number.MAX_SAFE_INTEGER);
         const count = c.int('count', 1, Number.MAX_SAFE_INTEGER);
-        const expired = ph.expired.data, dequeued = ph.dequeued.data;
+        const expired = ph.expired.data;
         for (let s = Math.max(first, serialBase); s < first + count; ++s) {
           const k = s - serialBase;
           if (k >= ph.x.length) c.fail(`pheromone ${s} expires but was never laid`);
           if (expired[k] === NONE) expired[k] = tick;
-          dequeued[k] = tick;
-        }
-      } else if (type === 'refreshed') {
-        // Reinforced markers: laid anew under new serials, the old ones gone from this tick.
-        const expired = ph.expired.data;
-        for (const s of c.ints('serials')) {
-          const k = s - serialBase;
-          if (k < 0 || k >= ph.x.length || expired[k] !== NONE) c.fail(`pheromone ${s} is refreshed but is not alive`);
-          expired[k] = tick;
         }
       } else if (type === 'second') {
         c.int('pickups', 0, NONE);
@@ -250,7 +240,7 @@ const ForageTrace = (() => {
       pickupTick, deliveryTick, carrier,
       pickups: Int32Array.from(pickups), deliveries: Int32Array.from(deliveries),
       pheromones: {x: ph.x.done(), y: ph.y.done(), birth: ph.birth.done(), laid: ph.laid.done(),
-                   expired: ph.expired.done(), dequeued: ph.dequeued.done()},
+                   expired: ph.expired.done()},
     };
   }
 
@@ -270,10 +260,9 @@ const ForageTrace = (() => {
     const pickedUp = countAtMost(trace.pickups, tick);
     const ph = trace.pheromones;
     let live = 0;
-    // Markers are laid and leave the queue in serial order: the live ones lie in a contiguous
-    // range, less those refreshed (gone before they reached the front).
-    const hi = countAtMost(ph.laid, tick), lo = countAtMost(ph.dequeued, tick);
-    for (let k = lo; k < hi; ++k) live += ph.expired[k] > tick;
+    // Markers are laid and expire in serial order: the live ones are a contiguous range.
+    const hi = countAtMost(ph.laid, tick), lo = countAtMost(ph.expired, tick);
+    live = Math.max(0, hi - lo);
     return {
       delivered, pickedUp, carried: pickedUp - delivered, pheromones: live,
       percent: trace.seedCount ? (100 * delivered) / trace.seedCount : 0,
