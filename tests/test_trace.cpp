@@ -209,20 +209,33 @@ TEST(Trace, SamplesEveryKTicksAndTheLastTick) {
   EXPECT_EQ(t.samples.back().tick, 165);
 }
 
-TEST(Trace, RecordsPheromonesLaidAndExpired) {
-  TraceFixture f;
-  f.world.pheromone_decay_per_s = 1.0;  // markers live about 7 s
-  f.world.pheromone_reinforcement = false;  // every marker lives its whole life
+// A 30 s trial of six robots laying everywhere, markers living about 7 s (decay 1 / s), traced
+// and read back, with the world's pheromone counts at the end.
+struct LayingRun {
+  Trace trace;
+  int64_t live_pheromones = 0;
+  int64_t laid_pheromones = 0;
+};
+
+LayingRun laying_trace(TraceFixture& f, const std::string& name) {
+  f.world.pheromone_decay_per_s = 1.0;
   f.world.duration_s = 30;
   f.algorithm = std::make_shared<LayingEverywhere>(f.algorithm);
-  const std::string path = temp_path("pheromones.jsonl");
+  const std::string path = temp_path(name + ".jsonl");
   TraceInfo info{"laying-everywhere", "kinematic", 5, 1.0, 1};
   TraceWriter writer(path, info);
   Recorder recorder(writer);
   const BatchSetup setup{&f.world, 6, PhysicsKind::kinematic, 0};
   const TrialSpec spec{5, &f.world.distribution("random")};
   run_batch(*f.algorithm, setup, std::span(&spec, 1), &recorder);
-  const Trace t = read_trace(path);
+  return {read_trace(path), recorder.live_pheromones, recorder.laid_pheromones};
+}
+
+TEST(Trace, RecordsPheromonesLaidAndExpired) {
+  TraceFixture f;
+  f.world.pheromone_reinforcement = false;  // every marker lives its whole life
+  const LayingRun recorder = laying_trace(f, "pheromones");
+  const Trace& t = recorder.trace;
   ASSERT_GT(recorder.live_pheromones, 0);
   EXPECT_EQ(static_cast<int64_t>(t.pheromones.size()), recorder.laid_pheromones);
   int64_t live = 0;
@@ -246,17 +259,8 @@ TEST(Trace, RecordsPheromonesLaidAndExpired) {
 // the world's queue.
 TEST(Trace, RecordsReinforcedPheromonesAsRequeued) {
   TraceFixture f;
-  f.world.pheromone_decay_per_s = 1.0;
-  f.world.duration_s = 30;
-  f.algorithm = std::make_shared<LayingEverywhere>(f.algorithm);
-  const std::string path = temp_path("refreshed.jsonl");
-  TraceInfo info{"laying-everywhere", "kinematic", 5, 1.0, 1};
-  TraceWriter writer(path, info);
-  Recorder recorder(writer);
-  const BatchSetup setup{&f.world, 6, PhysicsKind::kinematic, 0};
-  const TrialSpec spec{5, &f.world.distribution("random")};
-  run_batch(*f.algorithm, setup, std::span(&spec, 1), &recorder);
-  const Trace t = read_trace(path);
+  const LayingRun recorder = laying_trace(f, "refreshed");
+  const Trace& t = recorder.trace;
   int64_t live = 0, requeued = 0;
   for (std::size_t k = 0; k < t.pheromones.size(); ++k) {
     const TracePheromone& p = t.pheromones[k];
