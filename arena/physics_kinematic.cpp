@@ -113,10 +113,19 @@ class KinematicEngine final : public PhysicsEngine {
   void hold_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near) {
     const double contact = 2 * radius_;
     constexpr int kPasses = 12;
+    // A pair's check depends on its two positions alone (and the fixed starts), so a pair that
+    // needed no cut needs none again until one of its robots is cut: cuts are numbered, each
+    // robot keeps the number of its last, each pair the number current at its last idle check.
+    moved_at_.assign(poses.size(), 0);
+    idle_since_.assign(contacts_.size(), -1);
+    int cuts = 0;
     bool any_cut = false;
     for (int pass = 0; pass < kPasses; ++pass) {
       bool cut = false;
-      for (const auto& [i, j] : contacts_) {
+      for (std::size_t c = 0; c < contacts_.size(); ++c) {
+        const auto [i, j] = contacts_[c];
+        if (std::max(moved_at_[i], moved_at_[j]) <= idle_since_[c]) continue;
+        idle_since_[c] = cuts;  // undone below if the pair is cut
         Vec2& pi = poses[i].position;
         Vec2& pj = poses[j].position;
         const Vec2 d = pj - pi;
@@ -134,30 +143,46 @@ class KinematicEngine final : public PhysicsEngine {
         pj = pj + (depth - cut_i) * n;
         clamp_to_walls(pi);
         clamp_to_walls(pj);
+        moved_at_[i] = moved_at_[j] = ++cuts;
+        idle_since_[c] = -1;
         cut = true;
       }
       if (!cut) break;
       any_cut = true;
     }
-    // A cut can push a robot into a third one, so every pair is checked, not just contacts_.
+    // A cut can push a robot into a third one, so the fallback checks more pairs than contacts_.
     if (any_cut) keep_start_where_overlapping(poses, near);
   }
 
+  // Reverting robots to their start positions, pair by pair in a fixed order, until no pair
+  // overlaps. Every position in the rounds is either a robot's position now or its start, so a
+  // pair can overlap only if it is closer now than the limit plus twice the largest distance
+  // any robot is from its start: those pairs are listed once, in the order of a full scan, and
+  // the rounds go over the list alone (the same checks in the same order as over every pair).
   void keep_start_where_overlapping(std::vector<RobotPose>& poses, const NeighbourLists& near) {
     const double limit = 2 * radius_ - kSlop;
+    double away = 0.0;
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      away = std::max(away, distance2(poses[k].position, start_[k]));
+    }
+    const double reach = limit + 2 * std::sqrt(away) + 1e-12;  // 1e-12: rounding of the bound
+    candidates_.clear();
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      for (const int j : near.of(i)) {
+        if (static_cast<std::size_t>(j) > i &&
+            distance2(poses[i].position, poses[j].position) < reach * reach) {
+          candidates_.push_back({static_cast<int>(i), j});
+        }
+      }
+    }
     for (bool reverted = true; reverted;) {
       reverted = false;
-      for (std::size_t i = 0; i < poses.size(); ++i) {
-        for (const int j : near.of(i)) {
-          if (static_cast<std::size_t>(j) <= i ||
-              distance2(poses[i].position, poses[j].position) >= limit * limit) {
-            continue;
-          }
-          for (const std::size_t k : {i, static_cast<std::size_t>(j)}) {
-            if (!same_bits(poses[k].position, start_[k])) {
-              poses[k].position = start_[k];  // the heading keeps its turn: no centre moves
-              reverted = true;
-            }
+      for (const auto& [i, j] : candidates_) {
+        if (distance2(poses[i].position, poses[j].position) >= limit * limit) continue;
+        for (const int k : {i, j}) {
+          if (!same_bits(poses[k].position, start_[k])) {
+            poses[k].position = start_[k];  // the heading keeps its turn: no centre moves
+            reverted = true;
           }
         }
       }
@@ -180,6 +205,8 @@ class KinematicEngine final : public PhysicsEngine {
   ContactRule rule_;
   std::vector<Vec2> start_;
   std::vector<std::pair<int, int>> contacts_;
+  std::vector<std::pair<int, int>> candidates_;  // pairs that can overlap in the fallback
+  std::vector<int> moved_at_, idle_since_;        // cut numbers (hold_contacts)
 };
 
 }  // namespace

@@ -15,8 +15,13 @@ constexpr double kEyeOffsets[4] = {0.0, 0.5 * kPi, kPi, -0.5 * kPi};  // front, 
 // The proximity rays' directions in the robot's frame: ray k at 15 k degrees, counterclockwise.
 struct Rays {
   Vec2 dir[kProximityRays];
+  double x[kProximityRays], y[kProximityRays];  // the same, by coordinate (vector loads)
   Rays() {
-    for (int k = 0; k < kProximityRays; ++k) dir[k] = unit(2 * kPi * k / kProximityRays);
+    for (int k = 0; k < kProximityRays; ++k) {
+      dir[k] = unit(2 * kPi * k / kProximityRays);
+      x[k] = dir[k].x;
+      y[k] = dir[k].y;
+    }
   }
 };
 const Rays kRays;
@@ -189,22 +194,23 @@ void World::sense_proximity(int i, RobotObservation& o) const {
   std::fill(std::begin(robot_gap), std::end(robot_gap), reach);
   std::fill(std::begin(wall_gap), std::end(wall_gap), reach);
   const double seen = c.range_sight_m();
-  bool any = false;
   for (const int j : near_.of(static_cast<std::size_t>(i))) {
     const Vec2 d = poses_[j].position - pose.position;
     if (d.norm2() >= seen * seen) continue;
     const Vec2 rel{d.x * f.x + d.y * f.y, f.x * d.y - f.y * d.x};  // ahead, to the left
+    // Every ray at once, without branches, so that the loop vectorises: a ray that misses
+    // offers `reach`, which changes nothing (every gap is at most reach).
     for (int k = 0; k < kProximityRays; ++k) {
-      const Vec2 u = kRays.dir[k];
-      const double along = u.dot(rel), across = u.x * rel.y - u.y * rel.x;
-      if (along <= 0 || std::abs(across) >= r) continue;
-      const double gap = along - std::sqrt(r * r - across * across) - r;
-      if (gap < robot_gap[k]) {
-        robot_gap[k] = std::max(0.0, gap);
-        any = true;
-      }
+      const double along = kRays.x[k] * rel.x + kRays.y[k] * rel.y;
+      const double across = kRays.x[k] * rel.y - kRays.y[k] * rel.x;
+      const bool hit = (along > 0) & (std::abs(across) < r);
+      const double chord = std::sqrt(std::max(0.0, r * r - across * across));
+      const double gap = std::max(0.0, along - chord - r);
+      robot_gap[k] = std::min(robot_gap[k], hit ? gap : reach);
     }
   }
+  bool any = std::any_of(std::begin(robot_gap), std::end(robot_gap),
+                         [reach](double g) { return g < reach; });
   const double h = c.arena_half_m, far = h - r - reach;
   const Vec2 p = pose.position;
   if (std::abs(p.x) > far || std::abs(p.y) > far) {
@@ -224,14 +230,20 @@ void World::sense_proximity(int i, RobotObservation& o) const {
   }
   o.proximity_resultant = o.proximity_robots = {0.0, 0.0};
   if (!any) return;
+  double reading[kProximityRays], robot_reading[kProximityRays];  // 0 for nothing seen
+  for (int k = 0; k < kProximityRays; ++k) {  // the divisions vectorise apart from the sums
+    const double gap = std::min(robot_gap[k], wall_gap[k]);
+    reading[k] = gap < reach ? 1.0 - gap / reach : 0.0;
+    robot_reading[k] = robot_gap[k] < reach ? 1.0 - robot_gap[k] / reach : 0.0;
+  }
+  Vec2 all{0.0, 0.0}, robots{0.0, 0.0};  // summed in registers, not through `o`
   for (int k = 0; k < kProximityRays; ++k) {
     const Vec2 u = kRays.dir[k];
-    const double gap = std::min(robot_gap[k], wall_gap[k]);
-    if (gap < reach) o.proximity_resultant = o.proximity_resultant + (1.0 - gap / reach) * u;
-    if (robot_gap[k] < reach) {
-      o.proximity_robots = o.proximity_robots + (1.0 - robot_gap[k] / reach) * u;
-    }
+    if (reading[k] != 0.0) all = all + reading[k] * u;
+    if (robot_reading[k] != 0.0) robots = robots + robot_reading[k] * u;
   }
+  o.proximity_resultant = all;
+  o.proximity_robots = robots;
 }
 
 }  // namespace forage
