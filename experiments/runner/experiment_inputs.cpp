@@ -12,17 +12,6 @@ namespace forage {
 namespace {
 using nlohmann::json;
 
-json budget_json(const Budget& b) {
-  return {{"neatfa_population", b.neatfa_population},
-          {"neatfa_generations", b.neatfa_generations},
-          {"neatfa_trials", b.neatfa_trials},
-          {"cpfa_population", b.cpfa_population},
-          {"cpfa_generations", b.cpfa_generations},
-          {"cpfa_trials", b.cpfa_trials},
-          {"eval_trials", b.eval_trials},
-          {"duration_s", b.duration_s}};
-}
-
 json controller_json(const ControllerSpec& c) {
   return {{"name", c.name},
           {"algorithm", c.algorithm},
@@ -101,6 +90,17 @@ std::optional<Difference> first_difference(const json* a, const json* b, const s
 
 }  // namespace
 
+nlohmann::ordered_json budget_json(const Budget& b) {
+  return {{"neatfa_population", b.neatfa_population},
+          {"neatfa_generations", b.neatfa_generations},
+          {"neatfa_trials", b.neatfa_trials},
+          {"cpfa_population", b.cpfa_population},
+          {"cpfa_generations", b.cpfa_generations},
+          {"cpfa_trials", b.cpfa_trials},
+          {"eval_trials", b.eval_trials},
+          {"duration_s", b.duration_s}};
+}
+
 toml::table world_table(const ExperimentSpec& spec, const Budget& budget) {
   toml::table world;
   const toml::table root = toml::parse(spec.text, spec.source);
@@ -115,7 +115,7 @@ json result_inputs(const ExperimentSpec& spec, const std::string& scale) {
   for (const auto& c : spec.controllers) controllers.push_back(controller_json(c));
   for (const auto& e : spec.evaluations) evaluations.push_back(evaluation_json(e));
   return {{"experiment", {{"name", spec.name}, {"seed", spec.seed}}},
-          {"scales", {{scale, budget_json(b)}}},
+          {"scales", {{scale, json(budget_json(b))}}},
           {"controller", controllers},
           {"evaluation", evaluations},
           {"world", world_json(spec, b)}};

@@ -16,6 +16,10 @@ namespace forage {
 // trained in.
 toml::table world_table(const ExperimentSpec& spec, const Budget& budget);
 
+// A scale's budget as the manifest records it, in the file's key order (also the resume check's
+// "scales.NAME" entry).
+nlohmann::ordered_json budget_json(const Budget& b);
+
 // The inputs of a run of `spec` at `scale`, keyed as in the file ("scales.NAME.eval_trials",
 // "controller[0].robots", "world.arena_half_m").
 nlohmann::json result_inputs(const ExperimentSpec& spec, const std::string& scale);
