@@ -68,6 +68,7 @@ initial_topology = "random_hidden"
 stagnation_mode = "stop"
 add_link_prob = 0.3
 bias_node = true
+bias_value = 0.5
 )");
   EXPECT_EQ(c.population_size, 60);
   EXPECT_EQ(c.activation, Activation::kTanh);
@@ -75,6 +76,7 @@ bias_node = true
   EXPECT_EQ(c.stagnation_mode, StagnationMode::kStop);
   EXPECT_DOUBLE_EQ(c.add_link_prob, 0.3);
   EXPECT_TRUE(c.bias_node);
+  EXPECT_DOUBLE_EQ(c.bias_value, 0.5);
 }
 
 TEST(NeatConfig, ErrorsNameFileAndKey) {

@@ -34,6 +34,23 @@ TEST(NeatNetwork, FeedForwardMatchesHandComputation) {
   EXPECT_NEAR(out, sig(2 * h - 0.5 * 0.3), 1e-6);
 }
 
+TEST(NeatNetwork, BiasNodeHoldsTheGivenValue) {
+  // in0, bias(1), out(2): out = tanh(0.5 in0 + 2 bias).
+  const Genome g = make_genome(1, true, 1, {}, {{0, 0, 2, 0.5}, {1, 1, 2, 2.0}});
+  for (const double bias : {1.0, 0.5}) {
+    const Network net(g, Activation::kTanh, NetworkMode::kRecurrent, bias);
+    NetworkState state(net, 2);
+    state.inputs().setConstant(0.4f);
+    net.step(state);
+    state.reset_lane(1);  // restores lane 1's bias too
+    state.inputs().setConstant(0.4f);
+    net.step(state);
+    for (int lane = 0; lane < 2; ++lane) {
+      EXPECT_NEAR(state.outputs()(lane, 0), std::tanh(0.5 * 0.4 + 2 * bias), 1e-6) << bias;
+    }
+  }
+}
+
 TEST(NeatNetwork, RecurrentDelayIsOneStepPerHop) {
   // in0 -> hidden 2 -> out 1: the output sees an input one step after the hidden node does.
   const Genome g = make_genome(1, false, 1, {2}, {{0, 0, 2, 1.0}, {1, 2, 1, 1.0}});

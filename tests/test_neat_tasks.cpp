@@ -34,6 +34,28 @@ TEST(NeatTasks, BenchmarkIsIndependentOfThreads) {
   EXPECT_EQ(a.failures, b.failures);
 }
 
+Species species_of(uint64_t id, std::vector<int> members, int stagnant_generations) {
+  Species sp;
+  sp.id = id;
+  sp.members = std::move(members);
+  sp.stagnant_generations = stagnant_generations;
+  return sp;
+}
+
+TEST(NeatTasks, ChampionPickerTriesEachSpeciesChampionUntilOneImproves) {
+  // Species 1's champion (index 1) is the fittest, then species 2's (3), then species 3's (4).
+  const std::vector<double> fitness = {0.2, 0.9, 0.1, 0.5, 0.3};
+  std::vector<Species> species = {species_of(1, {0, 1}, 1), species_of(2, {2, 3}, 1),
+                                  species_of(3, {4}, 1)};
+  ChampionPicker picker;
+  EXPECT_EQ(picker.pick(species, fitness), 1);
+  EXPECT_EQ(picker.pick(species, fitness), 3);  // species 1 was tried and has not improved
+  EXPECT_EQ(picker.pick(species, fitness), 4);
+  EXPECT_EQ(picker.pick(species, fitness), 1);  // all tried: the fittest again
+  species[1].stagnant_generations = 0;          // species 2's best rose
+  EXPECT_EQ(picker.pick(species, fitness), 3);
+}
+
 TEST(NeatTasks, UnpushedCartFallsAndFailsInTime) {
   PoleSettings p;
   p.initial_angle_degrees = 4.5;

@@ -29,6 +29,7 @@ struct BoolKey {
 
 constexpr double kBig = 1e6;
 const RealKey kRealKeys[] = {
+    {"bias_value", &Config::bias_value, -kBig, kBig},
     {"weight_init_range", &Config::weight_init_range, 0.0, kBig},
     {"excess_coefficient", &Config::excess_coefficient, 0.0, kBig},
     {"disjoint_coefficient", &Config::disjoint_coefficient, 0.0, kBig},

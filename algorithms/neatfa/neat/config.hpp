@@ -26,7 +26,8 @@ struct Config {
   // --- The problem's shape.
   int inputs = 16;         // input nodes, excluding the bias node
   int outputs = 3;         // output nodes
-  bool bias_node = false;  // add a node of constant value 1 (NeatFA feeds its own +1 input)
+  bool bias_node = false;  // add a node of constant value (NeatFA feeds its own +1 input)
+  double bias_value = 1.0;  // the bias node's value (the original code's pole experiments: 0.5)
   Activation activation = Activation::kBipolarSigmoid;
   bool allow_recurrent = true;   // add-link may close cycles (networks then run recurrently)
   bool allow_self_loops = true;  // add-link may connect a node to itself (needs allow_recurrent)

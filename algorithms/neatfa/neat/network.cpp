@@ -38,8 +38,8 @@ Block<kLanes> activate_block(Activation a, const Block<kLanes>& x) {
 
 }  // namespace
 
-Network::Network(const Genome& g, Activation activation, NetworkMode mode)
-    : activation_(activation), mode_(mode) {
+Network::Network(const Genome& g, Activation activation, NetworkMode mode, double bias)
+    : activation_(activation), mode_(mode), bias_(static_cast<float>(bias)) {
   inputs_ = g.count(NodeType::kInput);
   outputs_ = g.count(NodeType::kOutput);
   has_bias_ = g.count(NodeType::kBias) > 0;
@@ -198,6 +198,7 @@ NetworkState::NetworkState(const Network& net, int lanes)
       outputs_(net.outputs()),
       first_output_(net.first_output()),
       has_bias_(net.has_bias()),
+      bias_(net.bias()),
       values_(stride_, net.columns()),
       next_(net.mode() == NetworkMode::kRecurrent ? stride_ : 0,
             net.mode() == NetworkMode::kRecurrent ? net.columns() - net.first_output() : 0) {
@@ -207,12 +208,12 @@ NetworkState::NetworkState(const Network& net, int lanes)
 
 void NetworkState::reset() {
   values_.setZero();
-  if (has_bias_) values_.col(inputs_).setOnes();
+  if (has_bias_) values_.col(inputs_).setConstant(bias_);
 }
 
 void NetworkState::reset_lane(int lane) {
   values_.row(lane).setZero();
-  if (has_bias_) values_(lane, inputs_) = 1.0f;
+  if (has_bias_) values_(lane, inputs_) = bias_;
 }
 
 }  // namespace forage::neat

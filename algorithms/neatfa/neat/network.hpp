@@ -9,7 +9,8 @@
 //   net.step(state);
 //   use(state.outputs());        // lanes x outputs
 //
-// Node columns: inputs (0..inputs-1), the bias node if the genome has one (always 1), the
+// Node columns: inputs (0..inputs-1), the bias node if the genome has one (a constant, 1 unless
+// the network is built with another value), the
 // outputs, then the hidden nodes that can influence an output (others are pruned: they
 // cannot change any output). Values are floats.
 //
@@ -18,7 +19,7 @@
 // non-input node computes f(sum of w * source value) where an input source gives this step's
 // input and every other source gives its value from the previous step. An input reaches a node
 // one hop away in the same step; every further hop adds one step of delay (input -> hidden ->
-// output: the output sees the input one step later). State starts at 0 (bias 1).
+// output: the output sees the input one step later). State starts at 0 (but the bias).
 //
 // Inputs are sanitised in place (NaN -> 0, clamped to +-1e6) and every activation is bounded,
 // so NaN or infinity never reaches an output. Activations are computed in float with Eigen's
@@ -51,8 +52,9 @@ class Network {
   static constexpr int kSmallBlock = Eigen::internal::unpacket_traits<
       Eigen::internal::find_best_packet<float, kBlock>::type>::size;
 
-  // A UserError if mode is kFeedForward and a cycle can influence an output.
-  Network(const Genome& genome, Activation activation, NetworkMode mode);
+  // A UserError if mode is kFeedForward and a cycle can influence an output. `bias` is the bias
+  // node's constant value.
+  Network(const Genome& genome, Activation activation, NetworkMode mode, double bias = 1.0);
 
   // Advances every lane of `state` (made for this network) one step.
   void step(NetworkState& state) const;
@@ -64,6 +66,7 @@ class Network {
   int columns() const { return columns_; }  // nodes kept, inputs and bias included
   int connections() const { return static_cast<int>(source_.size()); }
   bool has_bias() const { return has_bias_; }
+  float bias() const { return bias_; }
   NetworkMode mode() const { return mode_; }
   Activation activation() const { return activation_; }
 
@@ -78,6 +81,7 @@ class Network {
   int inputs_ = 0;
   int outputs_ = 0;
   bool has_bias_ = false;
+  float bias_ = 1.0f;
   int columns_ = 0;
   // Computed nodes in evaluation order: column, and their incoming connections
   // [begin[k], begin[k+1]) as source columns and weights (sorted by source for locality).
@@ -98,7 +102,7 @@ class NetworkState {
   Eigen::Block<const Eigen::ArrayXXf> outputs() const {
     return values_.block(0, first_output_, lanes_, outputs_);
   }
-  // Back to the initial state (all 0, bias 1): every lane, or one.
+  // Back to the initial state (all 0, the bias node at its value): every lane, or one.
   void reset();
   void reset_lane(int lane);
 
@@ -110,6 +114,7 @@ class NetworkState {
   int outputs_;
   int first_output_;
   bool has_bias_;
+  float bias_;
   Eigen::ArrayXXf values_;  // stride x columns
   Eigen::ArrayXXf next_;    // stride x computed nodes (recurrent mode's new values)
 };

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <mutex>
+#include <unordered_set>
 #include <vector>
 
 #include "algorithms/neatfa/neat/evolution.hpp"
@@ -33,6 +35,30 @@ class SolvingEvaluator final : public Evaluator {
 
 }  // namespace
 
+int ChampionPicker::pick(std::span<const Species> species, std::span<const double> fitness) {
+  struct Choice {
+    uint64_t species = 0;
+    int member = -1;
+    double fitness = -std::numeric_limits<double>::infinity();
+  };
+  std::unordered_set<uint64_t> still_checked;
+  Choice best, best_unchecked;
+  for (const Species& sp : species) {
+    const int m = *std::max_element(sp.members.begin(), sp.members.end(),
+                                    [&](int a, int b) { return fitness[a] < fitness[b]; });
+    const Choice here{sp.id, m, fitness[m]};
+    // A species whose best fitness rose in this generation is unchecked again.
+    const bool checked = sp.stagnant_generations > 0 && checked_.contains(sp.id);
+    if (checked) still_checked.insert(sp.id);
+    if (here.fitness > best.fitness) best = here;
+    if (!checked && here.fitness > best_unchecked.fitness) best_unchecked = here;
+  }
+  const Choice& chosen = best_unchecked.member >= 0 ? best_unchecked : best;
+  still_checked.insert(chosen.species);
+  checked_ = std::move(still_checked);
+  return chosen.member;
+}
+
 RunResult run_until_solved(const Config& c, const Task& task, int max_generations, uint64_t seed) {
   Evolution evo(c, seed);
   SolvingEvaluator evaluator(task.evaluate);
@@ -42,19 +68,18 @@ RunResult run_until_solved(const Config& c, const Task& task, int max_generation
     r.hidden_nodes = winner.count(NodeType::kHidden);
     r.connections = winner.enabled_connections();
   };
-  bool tested_any = false;
-  uint64_t last_tested = 0;
+  ChampionPicker picker;
+  std::unordered_set<uint64_t> tested;  // genome ids: a genome's verdict never changes
   for (int g = 0; g < max_generations && !r.solved; ++g) {
     const GenerationStats& st = evo.advance(evaluator);
     r.generations = g + 1;
     r.evaluations = st.evaluations;
     if (task.champion_test) {
-      if (tested_any && st.champion.id == last_tested) continue;
-      tested_any = true;
-      last_tested = st.champion.id;
-      const ChampionVerdict v = task.champion_test(st.champion);
+      const Genome& candidate = evo.genomes()[picker.pick(evo.species(), evo.fitness())];
+      if (!tested.insert(candidate.id).second) continue;
+      const ChampionVerdict v = task.champion_test(candidate);
       if (v.solved) {
-        solved_by(st.champion);
+        solved_by(candidate);
         r.generalisation = v.generalisation;
       }
     } else if (const int solver = evaluator.first_solver(); solver >= 0) {

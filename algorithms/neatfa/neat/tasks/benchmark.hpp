@@ -2,8 +2,11 @@
 // Repeated runs of NEAT on a task until solved, summarised as the paper reports them.
 #include <cstdint>
 #include <functional>
+#include <span>
+#include <unordered_set>
 
 #include "algorithms/neatfa/neat/config.hpp"
+#include "algorithms/neatfa/neat/speciation.hpp"
 #include "algorithms/neatfa/neat/tasks/task.hpp"
 
 namespace forage::neat::tasks {
@@ -32,8 +35,24 @@ struct BenchmarkSummary {
   double wall_seconds = 0;
 };
 
-// One run: generations until a genome solves the task, at most max_generations. A champion
-// test is not repeated on a champion already tested (a copied champion keeps its id).
+// Which genome of a generation a champion test judges, as the original NEAT code's double-pole
+// experiment picks it: the best member of the fittest species not picked since its best
+// fitness last rose, else of the fittest species (the first on ties). Testing the
+// population's champion every time would judge one lineage again and again while the
+// champions of other species, which may balance far longer, are never tried.
+class ChampionPicker {
+ public:
+  // Index into the generation of the genome to test; `species` and `fitness` are the evaluated
+  // generation's (every species non-empty).
+  int pick(std::span<const Species> species, std::span<const double> fitness);
+
+ private:
+  std::unordered_set<uint64_t> checked_;  // ids of species picked since their best last rose
+};
+
+// One run: generations until a genome solves the task, at most max_generations. With a
+// champion test, each generation tests the genome a ChampionPicker picks, unless that genome
+// was tested before (a copied champion keeps its id; its verdict cannot change).
 RunResult run_until_solved(const Config& c, const Task& task, int max_generations, uint64_t seed);
 
 // `runs` runs with seeds derived from `seed`, spread over `threads` threads (one run per

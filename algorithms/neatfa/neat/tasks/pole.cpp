@@ -87,7 +87,8 @@ double CartPole::force(double output) {
 
 Network pole_network(const Genome& g, const Config& c) {
   return Network(g, c.activation,
-                 c.allow_recurrent ? NetworkMode::kRecurrent : NetworkMode::kFeedForward);
+                 c.allow_recurrent ? NetworkMode::kRecurrent : NetworkMode::kFeedForward,
+                 c.bias_value);
 }
 
 Config pole_config() {

@@ -9,11 +9,17 @@ namespace forage::neat::tasks {
 
 Config pole_nv_config() {
   Config c = Config::paper(3, 1);
+  c.bias_value = 0.5;
   c.allow_recurrent = true;
   c.allow_self_loops = true;
   c.population_size = 1000;
   c.weight_coefficient = 3.0;
   c.compatibility_threshold = 4.0;
+  c.survival_fraction = 0.4;
+  c.weight_power = 1.8;
+  c.add_node_prob = 0.01;
+  c.add_link_prob = 0.3;
+  c.toggle_enable_prob = 0.1;
   return c;
 }
 

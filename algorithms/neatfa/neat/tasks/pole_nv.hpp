@@ -22,9 +22,13 @@ constexpr int kGruauSteps = 1000;
 constexpr int kGeneralisationSteps = 1000;
 constexpr int kGeneralisationNeeded = 200;
 
-// The NEAT paper's settings for this task: 3 inputs + bias, 1 output, recurrent links and
-// self-loops allowed, population 1,000, weight coefficient c3 = 3.0 and threshold 4.0 (a
-// larger population, so finer distinctions between species on weight differences).
+// The NEAT paper's settings for this task (3 inputs + bias, 1 output, recurrent links and
+// self-loops allowed, population 1,000, c3 = 3.0, threshold 4.0) with the rest of the original
+// code's parameter file for it (p2nv.ne): the best 40% of a species breed, weights are
+// perturbed by up to +-1.8, add-node 0.01, add-link 0.3, enable toggling 0.1, and the bias
+// node holds 0.5, as that code feeds it. Measured in docs/neat.md: the bias of 0.5 alone
+// took the mean from about 40,000 to 29,000 evaluations (a bias weight's perturbation then
+// moves the output half as far).
 Config pole_nv_config();
 
 // Gruau's fitness of a trial that survived t of kGruauSteps decisions: 0.1 t / 1000, plus,

@@ -26,7 +26,8 @@ using ChampionTest = std::function<ChampionVerdict(const Genome&)>;
 struct Task {
   TaskFunction evaluate;
   // Empty: a generation is solved by its first genome whose Outcome says so. Set: only by its
-  // champion (the highest fitness, the first on ties) passing this test.
+  // champion passing this test: the best genome of a species, as ChampionPicker
+  // (benchmark.hpp) picks it.
   ChampionTest champion_test;
 };
 

@@ -16,7 +16,8 @@ Outcome evaluate_xor(const Genome& g, const Config& c) {
   static constexpr float kIn[4][2] = {{0, 0}, {0, 1}, {1, 0}, {1, 1}};
   static constexpr bool kTarget[4] = {false, true, true, false};
   const Network net(g, c.activation,
-                    c.allow_recurrent ? NetworkMode::kRecurrent : NetworkMode::kFeedForward);
+                    c.allow_recurrent ? NetworkMode::kRecurrent : NetworkMode::kFeedForward,
+                    c.bias_value);
   NetworkState state(net, 4);
   for (int p = 0; p < 4; ++p) {
     state.inputs()(p, 0) = kIn[p][0];
