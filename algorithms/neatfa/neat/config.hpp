@@ -24,9 +24,9 @@ enum class StagnationMode {
 
 struct Config {
   // --- The problem's shape.
-  int inputs = 16;         // input nodes, excluding the bias node
-  int outputs = 3;         // output nodes
-  bool bias_node = false;  // add a node of constant value (NeatFA feeds its own +1 input)
+  int inputs = 16;          // input nodes, excluding the bias node
+  int outputs = 3;          // output nodes
+  bool bias_node = false;   // add a node of constant value (NeatFA feeds its own +1 input)
   double bias_value = 1.0;  // the bias node's value (the original code's pole experiments: 0.5)
   Activation activation = Activation::kBipolarSigmoid;
   bool allow_recurrent = true;   // add-link may close cycles (networks then run recurrently)
