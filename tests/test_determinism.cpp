@@ -49,7 +49,8 @@ class StateHash : public TrialObserver {
 };
 
 // 300 s: longer than a NeatFA pheromone's 181 s lifetime, so expiry (and reinforcement) happen.
-uint64_t trial_hash(const std::string& algorithm, PhysicsKind physics, PickupRules rules) {
+uint64_t trial_hash(const std::string& algorithm, PhysicsKind physics, PickupRules rules,
+                    int robots) {
   WorldConfig world;
   world.duration_s = 300;
   world.rules = rules;
@@ -58,7 +59,7 @@ uint64_t trial_hash(const std::string& algorithm, PhysicsKind physics, PickupRul
   auto a = make_algorithm(algorithm, s, world);
   const TrialSpec spec{trial_seed(7, 0), &world.distribution("clustered")};
   StateHash hash;
-  run_batch(*a, {&world, 6, physics, 0}, std::span(&spec, 1), &hash);
+  run_batch(*a, {&world, robots, physics, 0}, std::span(&spec, 1), &hash);
   return hash.value();
 }
 
@@ -66,27 +67,34 @@ struct Golden {
   const char* algorithm;
   PhysicsKind physics;
   PickupRules rules;
+  int robots;
   uint64_t hash;
 };
 
 TEST(Determinism, GoldenTrialHashes) {
   const Golden golden[] = {
-      {"random", PhysicsKind::kinematic, PickupRules::equal, 0x2405f0aa0165546aULL},
-      {"random", PhysicsKind::box2d, PickupRules::equal, 0xbc7eaa26e24bba34ULL},
-      {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 0x26e8a59633d1b437ULL},
-      {"ddsa", PhysicsKind::box2d, PickupRules::equal, 0xa5f4946e8d2351fbULL},
-      {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 0x7aab5cb139c97751ULL},
-      {"cpfa", PhysicsKind::box2d, PickupRules::equal, 0x2c597ab2c3f5e75cULL},
-      {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 0xe0e77911cbd2a2caULL},
-      {"neatfa", PhysicsKind::box2d, PickupRules::equal, 0xf4fb68f926122146ULL},
-      {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 0x45bcd1d65562e794ULL},
-      {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 0x4d8a8b6f3cec1f96ULL},
+      {"random", PhysicsKind::kinematic, PickupRules::equal, 6, 0x2405f0aa0165546aULL},
+      {"random", PhysicsKind::box2d, PickupRules::equal, 6, 0xbc7eaa26e24bba34ULL},
+      {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x26e8a59633d1b437ULL},
+      {"ddsa", PhysicsKind::box2d, PickupRules::equal, 6, 0xa5f4946e8d2351fbULL},
+      {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x7aab5cb139c97751ULL},
+      {"cpfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2c597ab2c3f5e75cULL},
+      {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0xe0e77911cbd2a2caULL},
+      {"neatfa", PhysicsKind::box2d, PickupRules::equal, 6, 0xf4fb68f926122146ULL},
+      {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x45bcd1d65562e794ULL},
+      {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x4d8a8b6f3cec1f96ULL},
+      // Crowds: jams, where motor-held contacts take their fallback and cuts cascade.
+      {"random", PhysicsKind::kinematic, PickupRules::equal, 30, 0xeed762eaee3aa7a6ULL},
+      {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 30, 0xb7121c896790ae8aULL},
+      {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 30, 0x91e7c701d2b9a10aULL},
   };
   for (const Golden& g : golden) {
-    const uint64_t h = trial_hash(g.algorithm, g.physics, g.rules);
-    EXPECT_EQ(h, trial_hash(g.algorithm, g.physics, g.rules)) << g.algorithm << " is not repeatable";
+    const uint64_t h = trial_hash(g.algorithm, g.physics, g.rules, g.robots);
+    EXPECT_EQ(h, trial_hash(g.algorithm, g.physics, g.rules, g.robots))
+        << g.algorithm << " is not repeatable";
     EXPECT_EQ(h, g.hash) << g.algorithm << " / " << physics_name(g.physics) << " / "
-                         << pickup_rules_name(g.rules) << ": 0x" << std::hex << h;
+                         << pickup_rules_name(g.rules) << " / " << g.robots << " robots: 0x"
+                         << std::hex << h;
   }
 }
 
