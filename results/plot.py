@@ -55,6 +55,14 @@ def series_of(r):
     return r["algorithm"].upper()
 
 
+def from_one_experiment(points):
+    """points: {series: {experiment: {x: value}}} -> {series: {x: value}}, each series from the
+    experiment giving it the most points: a curve is one experiment's (experiment 2 also
+    evaluates a controller evolved on semi-clustered at 6 robots, which is not experiment 1's
+    point at 6)."""
+    return {name: max(by_experiment.values(), key=len) for name, by_experiment in points.items()}
+
+
 def save(fig, out, name):
     os.makedirs(out, exist_ok=True)
     for ext in ("png", "svg"):
@@ -84,8 +92,9 @@ def figure6(rows, out):
     for r in rows:
         if r["evaluated_on"] != "semi-clustered" or r["label"] not in ("main", "sizes"):
             continue
-        series.setdefault(series_of(r), {})[r["robots"]] = (r["percent_mean"], r["percent_std"])
-    series = {k: v for k, v in series.items() if len(v) >= 2}
+        by_experiment = series.setdefault(series_of(r), {})
+        by_experiment.setdefault(r["experiment"], {})[r["robots"]] = (r["percent_mean"], r["percent_std"])
+    series = {k: v for k, v in from_one_experiment(series).items() if len(v) >= 2}
     if not series:
         return
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -103,8 +112,9 @@ def figure7(rows, out):
         if r["algorithm"] != "neatfa" or r["robots"] != 6 or r["label"] not in ("main", "sizes", "distributions"):
             continue
         name = "general" if is_general(r) else r["trained_on"]
-        bars.setdefault(name, {})[r["evaluated_on"]] = (r["percent_mean"], r["percent_std"])
-    bars = {k: v for k, v in bars.items() if len(v) == 3}
+        by_experiment = bars.setdefault(name, {})
+        by_experiment.setdefault(r["experiment"], {})[r["evaluated_on"]] = (r["percent_mean"], r["percent_std"])
+    bars = {k: v for k, v in from_one_experiment(bars).items() if len(v) == 3}
     if not bars:
         return
     order = [n for n in DISTRIBUTIONS + ["general"] if n in bars]
@@ -129,8 +139,9 @@ def figure8(rows, out):
     lines = {}
     for r in rows:
         if is_general(r) and r["label"] in ("main", "sizes", "distributions"):
-            lines.setdefault(r["evaluated_on"], {})[r["robots"]] = (r["percent_mean"], r["percent_std"])
-    lines = {k: v for k, v in lines.items() if len(v) >= 2}
+            by_experiment = lines.setdefault(r["evaluated_on"], {})
+            by_experiment.setdefault(r["experiment"], {})[r["robots"]] = (r["percent_mean"], r["percent_std"])
+    lines = {k: v for k, v in from_one_experiment(lines).items() if len(v) >= 2}
     if not lines:
         return
     fig, ax = plt.subplots(figsize=(7, 4.5))
