@@ -119,7 +119,6 @@ class KinematicEngine final : public PhysicsEngine {
     moved_at_.assign(poses.size(), 0);
     idle_since_.assign(contacts_.size(), -1);
     int cuts = 0;
-    bool any_cut = false;
     for (int pass = 0; pass < kPasses; ++pass) {
       bool cut = false;
       for (std::size_t c = 0; c < contacts_.size(); ++c) {
@@ -148,10 +147,9 @@ class KinematicEngine final : public PhysicsEngine {
         cut = true;
       }
       if (!cut) break;
-      any_cut = true;
     }
     // A cut can push a robot into a third one, so the fallback checks more pairs than contacts_.
-    if (any_cut) keep_start_where_overlapping(poses, near);
+    if (cuts > 0) keep_start_where_overlapping(poses, near);
   }
 
   // Reverting robots to their start positions, pair by pair in a fixed order, until no pair
@@ -206,7 +204,7 @@ class KinematicEngine final : public PhysicsEngine {
   std::vector<Vec2> start_;
   std::vector<std::pair<int, int>> contacts_;
   std::vector<std::pair<int, int>> candidates_;  // pairs that can overlap in the fallback
-  std::vector<int> moved_at_, idle_since_;        // cut numbers (hold_contacts)
+  std::vector<int> moved_at_, idle_since_;       // cut numbers (hold_contacts)
 };
 
 }  // namespace

@@ -13,16 +13,17 @@ namespace {
 constexpr double kEyeOffsets[4] = {0.0, 0.5 * kPi, kPi, -0.5 * kPi};  // front, left, back, right
 
 // The proximity rays' directions in the robot's frame: ray k at 15 k degrees, counterclockwise.
+// Stored by coordinate, so that a loop over the rays loads them as vectors.
 struct Rays {
-  Vec2 dir[kProximityRays];
-  double x[kProximityRays], y[kProximityRays];  // the same, by coordinate (vector loads)
+  double x[kProximityRays], y[kProximityRays];
   Rays() {
     for (int k = 0; k < kProximityRays; ++k) {
-      dir[k] = unit(2 * kPi * k / kProximityRays);
-      x[k] = dir[k].x;
-      y[k] = dir[k].y;
+      const Vec2 u = unit(2 * kPi * k / kProximityRays);
+      x[k] = u.x;
+      y[k] = u.y;
     }
   }
+  Vec2 dir(int k) const { return {x[k], y[k]}; }
 };
 const Rays kRays;
 
@@ -215,7 +216,7 @@ void World::sense_proximity(int i, RobotObservation& o) const {
   const Vec2 p = pose.position;
   if (std::abs(p.x) > far || std::abs(p.y) > far) {
     for (int k = 0; k < kProximityRays; ++k) {
-      const Vec2 u = kRays.dir[k];
+      const Vec2 u = kRays.dir(k);
       const Vec2 w{f.x * u.x - f.y * u.y, f.x * u.y + f.y * u.x};  // the ray in the world frame
       double t = std::numeric_limits<double>::infinity();
       if (w.x > 0) t = std::min(t, (h - p.x) / w.x);
@@ -238,7 +239,7 @@ void World::sense_proximity(int i, RobotObservation& o) const {
   }
   Vec2 all{0.0, 0.0}, robots{0.0, 0.0};  // summed in registers, not through `o`
   for (int k = 0; k < kProximityRays; ++k) {
-    const Vec2 u = kRays.dir[k];
+    const Vec2 u = kRays.dir(k);
     if (reading[k] != 0.0) all = all + reading[k] * u;
     if (robot_reading[k] != 0.0) robots = robots + robot_reading[k] * u;
   }
