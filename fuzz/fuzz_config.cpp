@@ -2,7 +2,7 @@
 // configs, NeatFA evolution configs and experiment definitions. One input reaches them all, so
 // a corpus of any of these files exercises the others' error paths too.
 #include "algorithms/cpfa/parameters.hpp"
-#include "algorithms/cpfa/tuning_config.hpp"
+#include "algorithms/training/tuning/tuning_config.hpp"
 #include "algorithms/neatfa/neatfa_evolution.hpp"
 #include "arena/config.hpp"
 #include "common/toml_reader.hpp"

@@ -1,11 +1,10 @@
 // CPFA parameter files: the shipped presets, validation against the SPEC's bounds, and the
-// round trip through text that tuned sets and evaluation payloads rely on.
+// round trips through text (parameter files, settings) that tuned sets and evaluations rely on.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "algorithms/cpfa/fitness.hpp"
 #include "algorithms/cpfa/parameters.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
@@ -80,20 +79,28 @@ TEST(CpfaParams, MissingUnknownAndMistypedKeysAreErrors) {
             std::string::npos);
 }
 
+// The seven values of a set, in gene order.
+Genes genes_of(const CpfaParams& p) {
+  return {p.p_s,       p.p_r,       p.omega_rad,      p.lambda_id,
+          p.lambda_sf, p.lambda_lp, p.lambda_pd_per_s};
+}
+
 TEST(CpfaParams, FormattedSetReadsBackBitForBit) {
+  const ParameterSpace& space = cpfa_parameter_space();
   Rng rng(3);
   for (int i = 0; i < 50; ++i) {
-    const CpfaGenes g = draw_initial_genes(rng);
-    const CpfaParams back = parse(format_cpfa_params(from_genes(g), "a comment\n\nover lines"));
-    EXPECT_EQ(to_genes(back), g);
+    const Genes g = draw_initial_genes(space, rng);
+    const CpfaParams back = parse(format_parameter_file(space, g, "a comment\n\nover lines"));
+    EXPECT_EQ(genes_of(back), g);
   }
 }
 
 TEST(CpfaParams, InitialDrawsLieWithinTheBounds) {
+  const ParameterSpace& space = cpfa_parameter_space();
   Rng rng(11);
   for (int i = 0; i < 1000; ++i) {
-    const CpfaGenes g = draw_initial_genes(rng);
-    EXPECT_EQ(clamp_to_bounds(g), g);
+    const Genes g = draw_initial_genes(space, rng);
+    EXPECT_EQ(clamp_to_bounds(space, g), g);
   }
 }
 
@@ -111,12 +118,16 @@ TEST(CpfaParams, SettingsOverrideTheFile) {
   EXPECT_THROW(take_cpfa_params(missing), UserError);
 }
 
-TEST(CpfaTrialPayload, RoundTripsExactly) {
+// What the tuners send: a set as settings gives the algorithm the same doubles.
+TEST(CpfaParams, GenesAsSettingsRoundTripExactly) {
+  const ParameterSpace& space = cpfa_parameter_space();
   Rng rng(5);
-  const CpfaGenes g = draw_initial_genes(rng);
-  const CpfaTrial t = decode_cpfa_trial(encode_cpfa_trial(g, 0xfedcba9876543210ULL));
-  EXPECT_EQ(t.genes, g);
-  EXPECT_EQ(t.seed, 0xfedcba9876543210ULL);
+  for (int i = 0; i < 50; ++i) {
+    const Genes g = draw_initial_genes(space, rng);
+    Settings s;
+    for (const auto& [k, v] : genes_to_settings(space, g)) s.set(k, v);
+    EXPECT_EQ(genes_of(take_cpfa_params(s)), g);
+  }
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 // population, identical results for any thread count, NLopt within its budget.
 #include <gtest/gtest.h>
 
-#include "algorithms/cpfa/tuner.hpp"
+#include "algorithms/cpfa/parameters.hpp"
+#include "algorithms/training/tuning/tuner.hpp"
 #include "common/error.hpp"
 
 namespace forage {
@@ -85,28 +86,28 @@ TEST(CpfaTuningConfig, BadValuesAreClearErrors) {
 TEST(CpfaGa, ImprovesOnItsInitialPopulation) {
   const TuningConfig c = parse_tuning_config(ga_config(12, 5, 240), "ga.toml");
   auto backend = make_thread_backend(2);
-  const TuningResult r = run_cpfa_ga(c, *backend, nullptr);
-  ASSERT_EQ(r.rows.size(), 5u);
-  EXPECT_EQ(r.evaluations, 60);
-  EXPECT_EQ(r.rows.back().evaluations, 60);
-  EXPECT_GT(r.rows.back().mean, r.rows.front().mean);
-  EXPECT_EQ(r.best.fitness, r.rows.back().best);
+  const TuningResult r = run_ga(cpfa_parameter_space(), c, *backend, nullptr, nullptr);
+  ASSERT_EQ(r.progress.rows.size(), 5u);
+  EXPECT_EQ(r.progress.evaluations, 60);
+  EXPECT_EQ(r.progress.rows.back().evaluations, 60);
+  EXPECT_GT(r.progress.rows.back().mean, r.progress.rows.front().mean);
+  EXPECT_EQ(r.progress.best.fitness, r.progress.rows.back().best);
 }
 
 TEST(CpfaGa, SameResultsForOneTwoAndFourThreads) {
   const TuningConfig c = parse_tuning_config(ga_config(8, 4, 120), "ga.toml");
   auto one = make_thread_backend(1);
-  const TuningResult a = run_cpfa_ga(c, *one, nullptr);
+  const TuningResult a = run_ga(cpfa_parameter_space(), c, *one, nullptr, nullptr);
   for (int threads : {2, 4}) {
     auto backend = make_thread_backend(threads);
-    const TuningResult b = run_cpfa_ga(c, *backend, nullptr);
-    ASSERT_EQ(a.rows.size(), b.rows.size());
-    for (std::size_t i = 0; i < a.rows.size(); ++i) {
-      EXPECT_EQ(a.rows[i].best, b.rows[i].best) << threads;
-      EXPECT_EQ(a.rows[i].mean, b.rows[i].mean) << threads;
-      EXPECT_EQ(a.rows[i].stddev, b.rows[i].stddev) << threads;
+    const TuningResult b = run_ga(cpfa_parameter_space(), c, *backend, nullptr, nullptr);
+    ASSERT_EQ(a.progress.rows.size(), b.progress.rows.size());
+    for (std::size_t i = 0; i < a.progress.rows.size(); ++i) {
+      EXPECT_EQ(a.progress.rows[i].best, b.progress.rows[i].best) << threads;
+      EXPECT_EQ(a.progress.rows[i].mean, b.progress.rows[i].mean) << threads;
+      EXPECT_EQ(a.progress.rows[i].stddev, b.progress.rows[i].stddev) << threads;
     }
-    EXPECT_EQ(a.best.genes, b.best.genes) << threads;
+    EXPECT_EQ(a.progress.best.genes, b.progress.best.genes) << threads;
   }
 }
 
@@ -115,13 +116,13 @@ TEST(CpfaNlopt, EachAlgorithmFinishesWithinItsBudget) {
   for (const char* algorithm : {"GN_ESCH", "GN_CRS2_LM", "GN_ISRES"}) {
     const TuningConfig c = parse_tuning_config(nlopt_config(algorithm, 25), "nlopt.toml");
     long rows_total = 0;
-    const TuningResult r = run_cpfa_nlopt(c, *backend, nullptr);
-    for (const TuningRow& row : r.rows) rows_total = row.evaluations;
-    EXPECT_LE(r.evaluations, 25) << algorithm;
-    EXPECT_GT(r.evaluations, 0) << algorithm;
-    EXPECT_EQ(rows_total, r.evaluations) << algorithm;
+    const TuningResult r = run_nlopt(cpfa_parameter_space(), c, *backend, nullptr, nullptr);
+    for (const TuningRow& row : r.progress.rows) rows_total = row.evaluations;
+    EXPECT_LE(r.progress.evaluations, 25) << algorithm;
+    EXPECT_GT(r.progress.evaluations, 0) << algorithm;
+    EXPECT_EQ(rows_total, r.progress.evaluations) << algorithm;
     EXPECT_FALSE(r.stop_reason.empty()) << algorithm;
-    for (const TuningRow& row : r.rows) EXPECT_LE(row.best, r.best.fitness) << algorithm;
+    for (const TuningRow& row : r.progress.rows) EXPECT_LE(row.best, r.progress.best.fitness) << algorithm;
   }
 }
 
@@ -129,10 +130,10 @@ TEST(CpfaNlopt, SeededRunsRepeat) {
   const TuningConfig c = parse_tuning_config(nlopt_config("GN_ESCH", 15), "nlopt.toml");
   auto one = make_thread_backend(1);
   auto two = make_thread_backend(2);
-  const TuningResult a = run_cpfa_nlopt(c, *one, nullptr);
-  const TuningResult b = run_cpfa_nlopt(c, *two, nullptr);
-  EXPECT_EQ(a.best.genes, b.best.genes);
-  EXPECT_EQ(a.best.fitness, b.best.fitness);
+  const TuningResult a = run_nlopt(cpfa_parameter_space(), c, *one, nullptr, nullptr);
+  const TuningResult b = run_nlopt(cpfa_parameter_space(), c, *two, nullptr, nullptr);
+  EXPECT_EQ(a.progress.best.genes, b.progress.best.genes);
+  EXPECT_EQ(a.progress.best.fitness, b.progress.best.fitness);
 }
 
 }  // namespace

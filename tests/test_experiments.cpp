@@ -152,7 +152,7 @@ TEST(ExperimentFiles, BadDefinitionsAreClearErrors) {
   expect_error(head + "[[controller]]\nname = \"a\"\nalgorithm = \"alpha\"\n",
                "unknown value 'alpha'");
   expect_error(head + "[[controller]]\nname = \"a\"\nalgorithm = \"ddsa\"\ntrain = \"evolve\"\n",
-               "only neatfa and cpfa");
+               "ddsa has no trainer");
   expect_error(
       head +
           "[[evaluation]]\ncontrollers = [\"ghost\"]\ndistributions = [\"random\"]\nrobots = [2]\n",

@@ -1,10 +1,8 @@
-# CPFA (SPEC 3): the controller, its parameter files, and the GA / NLopt tuners.
+# CPFA (SPEC 3): the controller, its parameter files, and its trainer (the shared tuners).
 file(GLOB cpfa_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(forage_algo_cpfa ${cpfa_sources})
-# The C++ header nlopt.hpp wraps the C library inline; the global algorithms used here (ESCH,
-# CRS2, ISRES) are in libnlopt itself.
-target_link_libraries(forage_algo_cpfa PUBLIC forage_arena forage_algo_navigation NLopt::nlopt
-  nlohmann_json::nlohmann_json)
+target_link_libraries(forage_algo_cpfa PUBLIC forage_arena forage_algo_navigation
+  forage_algo_training)
 # The shipped parameter sets are read from the source tree: a build from a clean clone finds
 # them without an install step.
 target_compile_definitions(forage_algo_cpfa PRIVATE

@@ -1,19 +1,17 @@
 #pragma once
 // The seven CPFA parameters (SPEC 3), their bounds and the GA's initial draws, and the small
-// TOML files that hold a parameter set. Units are part of the names: omega is in radians (the
+// TOML files that hold a parameter set (written by the tuners: parameter_space.hpp). Units are part of the names: omega is in radians (the
 // CPFA-ARGoS XML files give degrees), lambda_pd is per simulated second, lambda_id per
 // informed search step; the other two rates are the Poisson means of the nest decisions.
-#include <array>
 #include <filesystem>
-#include <span>
 #include <string>
 #include <string_view>
 
+#include "algorithms/training/parameter_space.hpp"
 #include "common/settings.hpp"
 
 namespace forage {
 
-class Rng;
 class TomlReader;
 
 struct CpfaParams {
@@ -26,38 +24,14 @@ struct CpfaParams {
   double lambda_pd_per_s = 0.03;  // rate of pheromone decay
 };
 
-inline constexpr int kCpfaParamCount = 7;
-using CpfaGenes = std::array<double, kCpfaParamCount>;
-
-// How the GA draws a parameter for its initial population.
-enum class InitialDraw { uniform, exponential };
-
-struct CpfaParamInfo {
-  const char* key;  // the name in parameter files
-  const char* description;
-  double lo, hi;
-  InitialDraw draw;
-  double draw_rate;  // for exponential draws (clamped to the bounds)
-  double CpfaParams::*field;
-};
-
-// The SPEC 3 table, in its order (the order of the genes).
-std::span<const CpfaParamInfo, kCpfaParamCount> cpfa_param_table();
-
-CpfaGenes to_genes(const CpfaParams& params);
-CpfaParams from_genes(const CpfaGenes& genes);
-// Each gene clamped to its parameter's bounds.
-CpfaGenes clamp_to_bounds(CpfaGenes genes);
-// A draw from the GA's initial distribution (SPEC 3 table).
-CpfaGenes draw_initial_genes(Rng& rng);
+// The SPEC 3 table as the tuners' parameter space, in its order (the order of the genes): the
+// bounds, the GA's initial draws, and the keys of parameter files and settings.
+const ParameterSpace& cpfa_parameter_space();
 
 // Reads the seven keys of a parameter table; a missing key, a key out of bounds or an unknown
 // key is a UserError naming the parameter and the file.
 CpfaParams read_cpfa_params(TomlReader& table);
 CpfaParams load_cpfa_params(const std::filesystem::path& path);
-// A parameter file: `comment` (each line prefixed with "# "), then the seven keys, written so
-// that reading them back gives the same doubles.
-std::string format_cpfa_params(const CpfaParams& params, std::string_view comment);
 
 // The directory of the shipped parameter sets (algorithms/cpfa/presets).
 std::filesystem::path cpfa_preset_dir();

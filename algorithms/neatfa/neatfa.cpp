@@ -8,6 +8,7 @@
 #include "algorithms/neatfa/neatfa_evolution.hpp"
 #include "algorithms/neatfa/synthetic_genome.hpp"
 #include "common/error.hpp"
+#include "common/json_fields.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
 #define FORAGE_SOURCE_DIR "."
@@ -149,11 +150,19 @@ std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& s, const Wo
   const int grow_nodes = s.take_int("grow_nodes", 0, 0, 100000);
   const int grow_connections = s.take_int("grow_connections", 0, 0, 10000000);
   auto file = s.take("genome");
-  const std::string path = file ? *file : default_neatfa_genome_path();
-  if (!file && !std::filesystem::exists(path)) {
+  // What trainers send: the genome itself, as JSON.
+  const auto inline_genome = s.take("genome_json");
+  if (file && inline_genome) fail("neatfa: give genome or genome_json, not both");
+  const std::string path = inline_genome ? "genome_json"
+                           : file        ? *file
+                                         : default_neatfa_genome_path();
+  if (!file && !inline_genome && !std::filesystem::exists(path)) {
     fail("neatfa needs a genome: --genome FILE (no committed general controller at {})", path);
   }
-  neat::Genome genome = neat::load_genome(path);
+  neat::Genome genome =
+      inline_genome
+          ? neat::genome_from_json(parse_json(*inline_genome, "setting genome_json"), path)
+          : neat::load_genome(path);
   if (grow_nodes > 0 || grow_connections > 0) {
     genome =
         grow_genome(genome, grow_nodes > 0 ? grow_nodes : static_cast<int>(genome.nodes.size()),

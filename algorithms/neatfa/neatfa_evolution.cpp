@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <limits>
-#include <mutex>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -11,6 +10,7 @@
 #include "algorithms/neatfa/neat/checkpoint.hpp"
 #include "algorithms/neatfa/neat/evolution.hpp"
 #include "algorithms/neatfa/neat/genome_io.hpp"
+#include "algorithms/training/trials_job.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
@@ -28,25 +28,41 @@ namespace {
 
 constexpr uint64_t kFinalEvaluation = 0xF1A1;  // tag of the champion's fresh environments
 
-// NEAT's Evaluator over an EvaluationBackend: genomes travel as JSON payloads, fitness comes
-// back as text with round-trip precision, so every backend gives the same numbers.
+// NEAT's Evaluator over an EvaluationBackend: each genome is one payload of the trials job
+// (its settings: the genome as JSON), all its trials run as one lockstep batch, and fitness is
+// computed here from the results, so every backend gives the same numbers.
 class BackendEvaluator final : public neat::Evaluator {
  public:
-  BackendEvaluator(EvaluationBackend& backend, Job job) : backend_(backend), job_(std::move(job)) {}
+  BackendEvaluator(EvaluationBackend& backend, const NeatfaEvolutionConfig& c)
+      : backend_(backend), c_(c), job_(trials_job(c.text)) {}
 
   void evaluate(std::span<const neat::Genome> genomes, std::span<const uint64_t> seeds,
                 std::span<double> fitness) override {
     std::vector<std::string> payloads;
     payloads.reserve(genomes.size());
     for (std::size_t i = 0; i < genomes.size(); ++i) {
-      payloads.push_back(json{{"genome", neat::genome_to_json(genomes[i])}, {"seed", seeds[i]}}.dump());
+      TrialsRequest request{"neatfa",
+                            {{"genome_json", neat::genome_to_json(genomes[i]).dump()},
+                             {"lay_pheromones", c_.controller.lay_pheromones ? "true" : "false"}},
+                            c_.robots,
+                            c_.physics,
+                            {}};
+      for (const TrialSpec& t : neatfa_fitness_trials(c_, seeds[i])) {
+        request.trials.push_back({t.seed, t.distribution->name});
+      }
+      payloads.push_back(encode_trials_request(request));
     }
     const auto results = backend_.run(job_, payloads);
-    for (std::size_t i = 0; i < genomes.size(); ++i) fitness[i] = std::stod(results[i]);
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      const std::vector<TrialResult> r = decode_trials_results(results[i]);
+      const double sum = total_fitness(r);
+      fitness[i] = c_.fixed_environments ? sum : sum / static_cast<double>(r.size());
+    }
   }
 
  private:
   EvaluationBackend& backend_;
+  const NeatfaEvolutionConfig& c_;
   Job job_;
 };
 
@@ -244,17 +260,6 @@ std::vector<TrialSpec> neatfa_fitness_trials(const NeatfaEvolutionConfig& c, uin
   return trials;
 }
 
-double neatfa_fitness(const NeatfaEvolutionConfig& c, const neat::Genome& genome, uint64_t genome_seed) {
-  const auto trials = neatfa_fitness_trials(c, genome_seed);
-  auto algorithm = make_neatfa(genome, c.controller, c.world, "genome");
-  const BatchSetup setup{&c.world, c.robots, c.physics, 0};
-  // All trials of a genome in one lockstep batch: robots x trials lanes per network step.
-  const auto results = run_batch(*algorithm, setup, trials);
-  double sum = 0;
-  for (const auto& r : results) sum += r.fitness;
-  return c.fixed_environments ? sum : sum / static_cast<double>(results.size());
-}
-
 std::vector<TrialSpec> neatfa_final_trials(const NeatfaEvolutionConfig& c) {
   std::vector<TrialSpec> trials;
   for (std::size_t d = 0; d < c.distributions.size(); ++d) {
@@ -266,26 +271,8 @@ std::vector<TrialSpec> neatfa_final_trials(const NeatfaEvolutionConfig& c) {
   return trials;
 }
 
-void register_neatfa_jobs() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    register_job_kind(kNeatfaFitnessJob, [](const std::string& context) -> JobRunner {
-      auto config = std::make_shared<const NeatfaEvolutionConfig>(
-          read_neatfa_evolution_config(context, "evaluation context"));
-      return [config](std::string_view payload) {
-        const json j = parse_json(std::string(payload), "genome payload");
-        const neat::Genome g =
-            neat::genome_from_json(json_field::member(j, "genome", "payload"), "payload");
-        const uint64_t seed = json_field::unsigned_integer(j, "seed", "payload");
-        return fmt::format("{:.17g}", neatfa_fitness(*config, g, seed));
-      };
-    });
-  });
-}
-
 RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const fs::path& out,
                                 EvaluationBackend& backend, bool resume) {
-  register_neatfa_jobs();
   const bool has_run = fs::exists(out / "checkpoint.json");
   if (has_run && !resume) {
     fail("{}: holds a run already (pass --resume to continue it, or choose another --out)", out.string());
@@ -298,7 +285,7 @@ RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const fs::path& 
   auto [evo, run] = has_run ? load_run(out, c)
                             : std::pair{neat::Evolution(c.neat, c.seed), RunState{}};
   if (!has_run) write_file_atomically(out / "config.toml", c.text);
-  BackendEvaluator evaluator(backend, {kNeatfaFitnessJob, c.text});
+  BackendEvaluator evaluator(backend, c);
   const double wall_before = run.wall_seconds.empty() ? 0.0 : run.wall_seconds.back();
   Progress progress(fmt::format("neatfa {} ({})", out.filename().string(), backend.describe()),
                     c.generations);

@@ -53,7 +53,6 @@ NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, cons
 
 // The trials genome fitness is measured on.
 std::vector<TrialSpec> neatfa_fitness_trials(const NeatfaEvolutionConfig& c, uint64_t genome_seed);
-double neatfa_fitness(const NeatfaEvolutionConfig& c, const neat::Genome& genome, uint64_t genome_seed);
 
 // The fresh environments the champion is re-evaluated on at the end.
 std::vector<TrialSpec> neatfa_final_trials(const NeatfaEvolutionConfig& c);
@@ -64,9 +63,5 @@ enum class RunOutcome { finished, interrupted };
 // refused without `resume`; a checkpoint whose configuration differs from `c` is refused.
 RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const std::filesystem::path& out,
                                 EvaluationBackend& backend, bool resume);
-
-// The job kind under which genomes are evaluated (registered on first use of this module).
-inline constexpr const char* kNeatfaFitnessJob = "neatfa-fitness";
-void register_neatfa_jobs();
 
 }  // namespace forage

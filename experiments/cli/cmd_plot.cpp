@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/registry.hpp"
 #include "common/error.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/options.hpp"
@@ -40,7 +41,7 @@ void draw_pictures(const std::string& out) {
   const std::string src = FORAGE_SOURCE_DIR;
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   std::filesystem::create_directories(out);
-  for (const char* algorithm : {"cpfa", "ddsa", "neatfa"}) {
+  for (const std::string& algorithm : algorithm_names()) {
     for (const char* distribution : {"random", "semi-clustered", "clustered"}) {
       const std::string name = std::string(algorithm) + "-" + distribution;
       const std::string trace = out + "/." + name + ".jsonl.gz";

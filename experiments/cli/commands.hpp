@@ -9,12 +9,10 @@ void add_run_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
 void add_neat_command(CLI::App& app);
-// `evolve` and its per-algorithm subcommands (cmd_evolve_<algorithm>.cpp).
+// `evolve` and one subcommand per algorithm that has a trainer.
 void add_evolve_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
-void add_evolve_cpfa_command(CLI::App& evolve);
-void add_evolve_neatfa_command(CLI::App& evolve);
 void add_view_command(CLI::App& app);
 
 // Parses and runs a command line; returns the process exit status (2 for bad input).

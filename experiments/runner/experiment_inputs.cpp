@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "algorithms/registry.hpp"
 #include "common/error.hpp"
 
 namespace forage {
@@ -91,14 +92,22 @@ std::optional<Difference> first_difference(const json* a, const json* b, const s
 }  // namespace
 
 nlohmann::ordered_json budget_json(const Budget& b) {
-  return {{"neatfa_population", b.neatfa_population},
-          {"neatfa_generations", b.neatfa_generations},
-          {"neatfa_trials", b.neatfa_trials},
-          {"cpfa_population", b.cpfa_population},
-          {"cpfa_generations", b.cpfa_generations},
-          {"cpfa_trials", b.cpfa_trials},
-          {"eval_trials", b.eval_trials},
-          {"duration_s", b.duration_s}};
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const std::string& algorithm : trainable_algorithm_names()) {
+    const BudgetValues& values = b.training.at(algorithm);
+    for (const BudgetKey& k : find_trainer(algorithm)->budget_keys()) {
+      const double v = values.at(k.key);
+      const std::string key = algorithm + "_" + k.key;
+      if (k.integer) {
+        j[key] = static_cast<int64_t>(v);
+      } else {
+        j[key] = v;
+      }
+    }
+  }
+  j["eval_trials"] = b.eval_trials;
+  j["duration_s"] = b.duration_s;
+  return j;
 }
 
 toml::table world_table(const ExperimentSpec& spec, const Budget& budget) {

@@ -16,7 +16,7 @@ namespace forage {
 // trained in.
 toml::table world_table(const ExperimentSpec& spec, const Budget& budget);
 
-// A scale's budget as the manifest records it, in the file's key order (also the resume check's
+// A scale's budget as the manifest records it, trainer by trainer in registry order (also the resume check's
 // "scales.NAME" entry).
 nlohmann::ordered_json budget_json(const Budget& b);
 

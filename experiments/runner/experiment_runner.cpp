@@ -10,13 +10,10 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
-#include "algorithms/cpfa/tuner.hpp"
-#include "algorithms/cpfa/tuning_output.hpp"
-#include "algorithms/neatfa/neatfa_evolution.hpp"
 #include "algorithms/registry.hpp"
+#include "algorithms/training/trials_job.hpp"
 #include "arena/rules_json.hpp"
 #include "arena/trial.hpp"
 #include "common/atomic_file.hpp"
@@ -28,7 +25,6 @@
 #include "common/rng.hpp"
 #include "common/stats.hpp"
 #include "experiments/runner/experiment_inputs.hpp"
-#include "experiments/runner/trial_job.hpp"
 
 #ifndef FORAGE_SOURCE_DIR
 #define FORAGE_SOURCE_DIR "."
@@ -100,60 +96,27 @@ std::vector<Variant> variants_of(const ControllerSpec& c, const fs::path& contro
   return out;
 }
 
-std::string to_text(const toml::table& t) {
-  std::ostringstream ss;
-  ss << toml::toml_formatter(t);
-  return ss.str() + "\n";
-}
-
-toml::array to_array(const std::vector<std::string>& v) {
-  toml::array a;
-  for (const auto& s : v) a.push_back(s);
-  return a;
-}
-
 uint64_t training_seed(const ExperimentSpec& spec, const Variant& v) {
   return derive_seed(spec.seed, {kTagEvolution, name_hash(v.id)});
 }
 
-ExperimentOutcome train_neatfa(const ExperimentSpec& spec, const Budget& b, const Variant& v,
-                               EvaluationBackend& backend) {
-  toml::table evolution{{"seed", static_cast<int64_t>(training_seed(spec, v) >> 1)},
-                        {"generations", b.neatfa_generations},
-                        {"robots", v.trained_robots},
-                        {"distributions", to_array(v.train_distributions)},
-                        {"trials", b.neatfa_trials},
-                        {"environments", v.environments},
-                        {"final_trials", 0}};
-  const toml::table config{{"evolution", evolution},
-                           {"neat", toml::table{{"population_size", b.neatfa_population}}},
-                           {"world", world_table(spec, b)}};
-  const std::string text = to_text(config);
-  const auto c = read_neatfa_evolution_config(text, (v.dir / "config.toml").string());
-  const bool started = fs::exists(v.dir / "checkpoint.json");
-  return run_neatfa_evolution(c, v.dir, backend, started) == RunOutcome::finished
+// Trains one variant with its algorithm's trainer, continuing the folder's checkpoint if it has
+// one (a folder without one holds at most a run that had not finished a step: it starts again).
+ExperimentOutcome train_variant(const ExperimentSpec& spec, const Budget& b, const Variant& v,
+                                EvaluationBackend& backend) {
+  const TrainingPlan plan{v.id,
+                          training_seed(spec, v),
+                          v.trained_robots,
+                          v.train_distributions,
+                          v.environments,
+                          b.training.at(v.algorithm),
+                          world_table(spec, b),
+                          fmt::format("forage experiment {} (variant {})", spec.source, v.id)};
+  const bool resume = fs::exists(v.dir / "checkpoint.json");
+  if (!resume) fs::remove_all(v.dir);
+  return find_trainer(v.algorithm)->train(plan, v.dir, backend, resume) == TrainOutcome::finished
              ? ExperimentOutcome::finished
              : ExperimentOutcome::interrupted;
-}
-
-void train_cpfa(const ExperimentSpec& spec, const Budget& b, const Variant& v,
-                EvaluationBackend& backend) {
-  if (fs::exists(v.dir / "done")) return;
-  fs::remove_all(v.dir);  // an interrupted GA restarts: it keeps no checkpoint
-  const toml::table config{
-      {"tuner",
-       toml::table{{"kind", "ga"}, {"seed", static_cast<int64_t>(training_seed(spec, v) >> 1)}}},
-      {"evaluation", toml::table{{"robots", v.trained_robots},
-                                 {"distribution", v.train_distributions.at(0)},
-                                 {"trials", b.cpfa_trials}}},
-      {"ga", toml::table{{"population", b.cpfa_population}, {"generations", b.cpfa_generations}}},
-      {"world", world_table(spec, b)}};
-  const TuningConfig tuning =
-      parse_tuning_config(to_text(config), (v.dir / "config.toml").string());
-  TuningOutput output(v.dir, tuning,
-                      fmt::format("forage experiment {} (variant {})", spec.source, v.id));
-  output.finish(run_cpfa_tuner(tuning, backend, &output));
-  write_file_atomically(v.dir / "done", "");
 }
 
 // The algorithm settings a variant is evaluated with; files by absolute path, so that any
@@ -161,14 +124,14 @@ void train_cpfa(const ExperimentSpec& spec, const Budget& b, const Variant& v,
 std::map<std::string, std::string> settings_of(const Variant& v, const EvaluationSpec& e) {
   std::map<std::string, std::string> s = v.settings;
   for (const auto& [k, val] : e.settings) s[k] = val;
-  const std::string file_key = v.algorithm == "neatfa" ? "genome" : "params";
+  if (v.train == "none") return s;
+  const Trainer* trainer = find_trainer(v.algorithm);  // the spec checked that there is one
   if (v.train == "evolve") {
-    s[file_key] =
-        fs::absolute(v.dir / (v.algorithm == "neatfa" ? "champion.json" : "best.toml")).string();
-  } else if (v.train == "file") {
+    s[trainer->artifact_setting()] = fs::absolute(v.dir / trainer->artifact()).string();
+  } else {
     const fs::path file =
         fs::path(v.file).is_absolute() ? fs::path(v.file) : fs::path(FORAGE_SOURCE_DIR) / v.file;
-    s[file_key] = fs::absolute(file).string();
+    s[trainer->artifact_setting()] = fs::absolute(file).string();
   }
   return s;
 }
@@ -242,15 +205,17 @@ struct Group {
 
 std::vector<std::string> trial_payloads(const ExperimentSpec& spec, const Budget& b,
                                         const Group& g) {
-  TrialRequest request{g.variant.algorithm, settings_of(g.variant, *g.evaluation), g.distribution,
-                       g.robots, 0};
+  TrialsRequest request{g.variant.algorithm, settings_of(g.variant, *g.evaluation), g.robots,
+                        PhysicsKind::kinematic, {}};
   std::vector<std::string> payloads;
   for (int k = 0; k < b.eval_trials; ++k) {
-    // The same environments for every controller evaluated at this size and distribution.
-    request.seed =
+    // The same environments for every controller evaluated at this size and distribution; one
+    // trial a payload, so that the threads (and ranks) share a group's trials.
+    const uint64_t seed =
         derive_seed(spec.seed, {kTagEnvironment, name_hash(g.distribution),
                                 static_cast<uint64_t>(g.robots), static_cast<uint64_t>(k)});
-    payloads.push_back(encode_trial_request(request));
+    request.trials = {{seed, g.distribution}};
+    payloads.push_back(encode_trials_request(request));
   }
   return payloads;
 }
@@ -259,7 +224,7 @@ std::string group_csv(const ExperimentSpec& spec, const Group& g,
                       std::span<const std::string> results_text) {
   std::string csv;
   for (std::size_t k = 0; k < results_text.size(); ++k) {
-    const TrialResult r = decode_trial_result(results_text[k]);
+    const TrialResult r = decode_trials_results(results_text[k]).at(0);
     csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{:.6f},{},{:.6f}\n", spec.name, g.label,
                        g.variant.algorithm, g.variant.id, g.variant.trained_on,
                        g.variant.trained_robots, g.distribution, g.robots, k, r.seed, r.deliveries,
@@ -377,42 +342,49 @@ std::vector<std::string> split_csv_row(const std::string& line) {
 
 void register_job_kinds() {
   register_algorithm_jobs();
-  register_experiment_trial_job();
 }
 
-ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOptions& o,
-                                 EvaluationBackend& backend) {
-  register_job_kinds();
-  const Budget& b = budget_of(spec, o.scale);
-  WorldConfig world = spec.world;
-  world.duration_s = b.duration_s;
+namespace {
+
+// What a run works from, known before anything is written: every variant, and the evaluation
+// groups on environments shared by every controller.
+struct ExperimentPlan {
+  Budget budget;
+  WorldConfig world;  // with the scale's trial length
   std::vector<Variant> variants;
+  std::vector<Group> groups;
+};
+
+// Stage 1. Everything read from elsewhere is read here, before anything is written, so that a
+// bad file leaves the output folder as it was: other experiments' manifests, then every
+// controller that needs no training here (its genome or parameter file, its settings). A clash
+// of two groups is reported here too.
+ExperimentPlan plan_experiment(const ExperimentSpec& spec, const ExperimentOptions& o) {
+  ExperimentPlan plan;
+  plan.budget = budget_of(spec, o.scale);
+  plan.world = spec.world;
+  plan.world.duration_s = plan.budget.duration_s;
   for (const auto& c : spec.controllers) {
-    for (auto& v : variants_of(c, o.out / "controllers")) variants.push_back(v);
+    for (auto& v : variants_of(c, o.out / "controllers")) plan.variants.push_back(v);
   }
-  // Everything read from elsewhere is read before anything is written, so that a bad file
-  // leaves the output folder as it was: other experiments' manifests, then every controller
-  // that needs no training here (its genome or parameter file, its settings).
   std::map<std::string, std::vector<Variant>> imported;
   for (const auto& e : spec.evaluations) {
     if (!e.from_experiment.empty() && !imported.contains(e.from_experiment)) {
       imported[e.from_experiment] = variants_from(o.out.parent_path() / e.from_experiment);
     }
   }
-  // The evaluation groups, on environments shared by every controller: known before training
-  // (the variants are), so that a clash is reported before anything is written too.
-  std::vector<Group> groups;
   std::set<std::string> group_files;
   for (const auto& e : spec.evaluations) {
     const bool trained_here = e.from_experiment.empty();
-    const std::vector<Variant>& pool = trained_here ? variants : imported.at(e.from_experiment);
+    const std::vector<Variant>& pool =
+        trained_here ? plan.variants : imported.at(e.from_experiment);
     for (const auto& name : e.controllers) {
       bool found = false;
       for (const auto& v : pool) {
         if (v.controller != name) continue;
         found = true;
         if (!trained_here || v.train != "evolve") {
-          requested_algorithm(v.algorithm, settings_of(v, e), world);
+          make_algorithm(v.algorithm, settings_of(v, e), plan.world);
         }
         const std::vector<int> sizes = e.at_training_size && v.trained_robots > 0
                                            ? std::vector<int>{v.trained_robots}
@@ -428,7 +400,7 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
                   "(another experiment's controller of the same name?): give it its own label",
                   spec.source, e.label, v.id, d, n);
             }
-            groups.push_back({e.label, v, &e, d, n, o.out / "evaluations" / file});
+            plan.groups.push_back({e.label, v, &e, d, n, o.out / "evaluations" / file});
           }
         }
       }
@@ -437,50 +409,53 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
              e.from_experiment.empty() ? spec.name : e.from_experiment);
     }
   }
-  if (!prepare_folder(spec, o)) return ExperimentOutcome::complete;
-  const auto start = std::chrono::steady_clock::now();
+  return plan;
+}
 
+// Stage 2 (after prepare_folder): the manifest of a run begun, finished = false.
+ordered_json start_manifest(const ExperimentSpec& spec, const ExperimentOptions& o,
+                            const ExperimentPlan& plan, const EvaluationBackend& backend) {
   ordered_json manifest{{"experiment", spec.name},
                         {"description", spec.description},
                         {"source", spec.source},
                         {"scale", o.scale},
                         {"seed", spec.seed},
-                        {"budget", budget_json(b)},
+                        {"budget", budget_json(plan.budget)},
                         {"world_rules", world_rules_json(spec.world)},
                         {"git_commit", git_commit()},
                         {"backend", backend.describe()},
                         {"finished", false},
                         {"text", spec.text}};
   ordered_json variants_json = ordered_json::array();
-  for (const auto& v : variants) variants_json.push_back(variant_json(v, o.out));
+  for (const auto& v : plan.variants) variants_json.push_back(variant_json(v, o.out));
   manifest["variants"] = variants_json;
   write_file_atomically(o.out / "manifest.json", manifest.dump(2) + "\n");
+  return manifest;
+}
 
-  auto interrupted = [&] {
-    std::fprintf(stderr,
-                 "\nforage: interrupted; finished stages are kept. Resume with:\n"
-                 "  forage experiment %s --scale %s --out %s --resume\n",
-                 spec.source.c_str(), o.scale.c_str(), o.out.string().c_str());
-    return ExperimentOutcome::interrupted;
-  };
-
-  // 1. Training.
-  for (const auto& v : variants) {
+// Stage 3: every variant that is trained here, by its algorithm's trainer.
+ExperimentOutcome train_variants(const ExperimentSpec& spec, const ExperimentPlan& plan,
+                                 EvaluationBackend& backend) {
+  for (const auto& v : plan.variants) {
     if (v.train != "evolve") continue;
     std::fprintf(stderr, "forage: training %s\n", v.id.c_str());
-    if (v.algorithm == "neatfa") {
-      if (train_neatfa(spec, b, v, backend) == ExperimentOutcome::interrupted) return interrupted();
-    } else {
-      train_cpfa(spec, b, v, backend);
+    if (train_variant(spec, plan.budget, v, backend) == ExperimentOutcome::interrupted ||
+        stop_requested()) {
+      return ExperimentOutcome::interrupted;
     }
-    if (stop_requested()) return interrupted();
   }
+  return ExperimentOutcome::finished;
+}
 
-  // 2. Evaluations, on environments shared by every controller.
-  // In waves of several groups, so that every thread (and rank) has trials to run; each group's
-  // file is written as soon as its wave is done, and a resumed run skips it.
-  const Job job = experiment_trial_job(spec, o.scale);
+// Stage 4: the evaluations, in waves of several groups, so that every thread (and rank) has
+// trials to run; each group's file is written as soon as its wave is done, and a resumed run
+// skips it.
+ExperimentOutcome evaluate_in_waves(const ExperimentSpec& spec, const ExperimentPlan& plan,
+                                    EvaluationBackend& backend) {
+  const Budget& b = plan.budget;
+  const Job job = trials_job(spec.text, b.duration_s);
   const std::size_t wave_trials = 4 * static_cast<std::size_t>(std::max(backend.threads(), 1));
+  const std::vector<Group>& groups = plan.groups;
   Progress progress(fmt::format("{} evaluations", spec.name), static_cast<long>(groups.size()));
   for (std::size_t i = 0; i < groups.size();) {
     std::vector<const Group*> wave;
@@ -499,19 +474,47 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
       write_file_atomically(wave[w]->file, group_csv(spec, *wave[w], slice));
     }
     progress.update(static_cast<long>(i), wave.empty() ? "" : wave.back()->variant.id);
-    if (stop_requested() && i < groups.size()) return interrupted();
+    if (stop_requested() && i < groups.size()) return ExperimentOutcome::interrupted;
   }
   progress.finish();
+  return ExperimentOutcome::finished;
+}
 
-  // 3. Tidy results.
+// Stage 5: the tidy results, and the manifest marked finished.
+void write_results(const ExperimentOptions& o, const ExperimentPlan& plan, ordered_json manifest,
+                   std::chrono::steady_clock::time_point start) {
   std::string trials = kTrialHeader;
-  for (const Group& g : groups) trials += read_file(g.file);
+  for (const Group& g : plan.groups) trials += read_file(g.file);
   write_file_atomically(o.out / "trials.csv", trials);
   write_file_atomically(o.out / "summary.csv", summary_csv(trials));
   manifest["finished"] = true;
   manifest["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_file_atomically(o.out / "manifest.json", manifest.dump(2) + "\n");
+}
+
+ExperimentOutcome report_interrupted(const ExperimentSpec& spec, const ExperimentOptions& o) {
+  std::fprintf(stderr,
+               "\nforage: interrupted; finished stages are kept. Resume with:\n"
+               "  forage experiment %s --scale %s --out %s --resume\n",
+               spec.source.c_str(), o.scale.c_str(), o.out.string().c_str());
+  return ExperimentOutcome::interrupted;
+}
+
+}  // namespace
+
+ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOptions& o,
+                                 EvaluationBackend& backend) {
+  register_job_kinds();
+  const ExperimentPlan plan = plan_experiment(spec, o);
+  if (!prepare_folder(spec, o)) return ExperimentOutcome::complete;
+  const auto start = std::chrono::steady_clock::now();
+  const ordered_json manifest = start_manifest(spec, o, plan, backend);
+  if (train_variants(spec, plan, backend) == ExperimentOutcome::interrupted ||
+      evaluate_in_waves(spec, plan, backend) == ExperimentOutcome::interrupted) {
+    return report_interrupted(spec, o);
+  }
+  write_results(o, plan, manifest, start);
   return ExperimentOutcome::finished;
 }
 

@@ -34,12 +34,21 @@ std::map<std::string, std::string> read_settings(TomlReader& parent) {
 
 Budget read_budget(TomlReader& t) {
   Budget b;
-  t.get("neatfa_population", b.neatfa_population, 2, kMaxPopulation);
-  t.get("neatfa_generations", b.neatfa_generations, 1, kMaxGenerations);
-  t.get("neatfa_trials", b.neatfa_trials, 1, 10000);
-  t.get("cpfa_population", b.cpfa_population, 2, kMaxPopulation);
-  t.get("cpfa_generations", b.cpfa_generations, 1, kMaxGenerations);
-  t.get("cpfa_trials", b.cpfa_trials, 1, 10000);
+  for (const std::string& algorithm : trainable_algorithm_names()) {
+    BudgetValues& values = b.training[algorithm];
+    for (const BudgetKey& k : find_trainer(algorithm)->budget_keys()) {
+      const std::string key = algorithm + "_" + k.key;
+      if (k.integer) {
+        int64_t v = static_cast<int64_t>(k.fallback);
+        t.get(key, v, static_cast<int64_t>(k.lo), static_cast<int64_t>(k.hi));
+        values[k.key] = static_cast<double>(v);
+      } else {
+        double v = k.fallback;
+        t.get(key, v, k.lo, k.hi);
+        values[k.key] = v;
+      }
+    }
+  }
   t.get("eval_trials", b.eval_trials, 1, kMaxTrials);
   t.get("duration_s", b.duration_s, 1.0, kMaxDurationS);
   t.finish();
@@ -81,17 +90,23 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
     t.get("file", c.file);
     c.settings = read_settings(t);
     t.finish();
+    const Trainer* trainer = find_trainer(c.algorithm);
     if (c.train == "evolve") {
-      if (c.algorithm != "neatfa" && c.algorithm != "cpfa") {
-        t.error("train", "only neatfa and cpfa controllers can be evolved");
+      if (!trainer) {
+        t.error("train", fmt::format("{} has no trainer (trainable: {})", c.algorithm,
+                                     fmt::join(trainable_algorithm_names(), ", ")));
       }
       if (c.distributions.empty()) t.error("distributions", "an evolved controller trains on at least one");
       if (c.robots.empty()) t.error("robots", "an evolved controller trains at one swarm size at least");
-      if (c.algorithm == "cpfa" && !c.per_distribution) {
-        t.error("per_distribution", "the CPFA GA tunes on one distribution at a time");
+      if (!trainer->trains_on_several_distributions() && !c.per_distribution) {
+        t.error("per_distribution",
+                fmt::format("the {} trainer trains on one distribution at a time", c.algorithm));
       }
     }
     if (c.train == "file" && c.file.empty()) t.error("file", "train = \"file\" needs a file");
+    if (c.train == "file" && !trainer) {
+      t.error("file", fmt::format("{} has no trainer, so no trained file to load", c.algorithm));
+    }
     for (const auto& other : s.controllers) {
       if (other.name == c.name) t.error("name", fmt::format("controller '{}' is defined twice", c.name));
     }

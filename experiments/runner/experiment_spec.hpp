@@ -3,8 +3,8 @@
 // evaluations compare them, and the named budgets ("scales") it can run at.
 //
 //   [experiment]  name, description, seed
-//   [scales.NAME] neatfa_population, neatfa_generations, neatfa_trials, cpfa_population,
-//                 cpfa_generations, cpfa_trials, eval_trials, duration_s   (any subset)
+//   [scales.NAME] eval_trials, duration_s, and each trainer's budget keys as
+//                 <algorithm>_<key> (neatfa_population, cpfa_trials, ...)   (any subset)
 //   [[controller]] name, algorithm, train = "evolve" | "none" | "file", distributions,
 //                 per_distribution, robots, environments ("fresh" | "fixed"), file, settings
 //   [[evaluation]] label, controllers, distributions, robots, at_training_size,
@@ -15,17 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "algorithms/training/trainer.hpp"
 #include "arena/config.hpp"
 
 namespace forage {
 
 struct Budget {
-  int neatfa_population = 100;
-  int neatfa_generations = 300;
-  int neatfa_trials = 10;  // per genome (per distribution with fixed environments)
-  int cpfa_population = 100;
-  int cpfa_generations = 100;
-  int cpfa_trials = 8;
+  // Per trainable algorithm, its trainer's budget keys (training/trainer.hpp), defaults filled.
+  std::map<std::string, BudgetValues> training;
   int eval_trials = 10;
   double duration_s = 1800;
 };
@@ -33,7 +30,7 @@ struct Budget {
 struct ControllerSpec {
   std::string name;
   std::string algorithm;          // a registered algorithm
-  std::string train = "none";     // evolve: NEAT for neatfa, the GA for cpfa; file: committed
+  std::string train = "none";     // evolve: by the algorithm's trainer; file: committed
   std::vector<std::string> distributions;  // trained on
   bool per_distribution = true;   // one controller per distribution, or one for all of them
   std::vector<int> robots;        // one controller per swarm size trained at

@@ -1,4 +1,4 @@
-#include "algorithms/cpfa/tuning_config.hpp"
+#include "algorithms/training/tuning/tuning_config.hpp"
 
 #include <fmt/format.h>
 

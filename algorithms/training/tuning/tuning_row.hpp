@@ -1,16 +1,16 @@
 #pragma once
 // Summarising a batch of fitness values into a generations.csv row (shared by the tuners).
 #include <algorithm>
-#include <chrono>
 #include <span>
 
-#include "algorithms/cpfa/tuner.hpp"
+#include "algorithms/training/tuning/tuner.hpp"
 #include "common/stats.hpp"
 
 namespace forage {
 
+// `wall_seconds`: since the run started, a resumed run's earlier sessions included.
 inline TuningRow summarize_row(int generation, std::span<const double> fitness, long evaluations,
-                               std::chrono::steady_clock::time_point start) {
+                               double wall_seconds) {
   const Summary s = summarize(fitness);
   TuningRow row;
   row.generation = generation;
@@ -18,8 +18,7 @@ inline TuningRow summarize_row(int generation, std::span<const double> fitness, 
   row.mean = s.mean;
   row.stddev = s.stddev;
   row.evaluations = evaluations;
-  row.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row.wall_seconds = wall_seconds;
   return row;
 }
 

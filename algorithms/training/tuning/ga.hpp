@@ -1,11 +1,11 @@
 #pragma once
-// The genetic operators of SPEC 3's GA over the seven CPFA genes: tournament selection, uniform
+// The genetic operators of SPEC 3's GA over the genes of a parameter space: tournament selection, uniform
 // crossover, per-gene Gaussian mutation clamped to the bounds, elitism.
 #include <span>
 #include <vector>
 
-#include "algorithms/cpfa/parameters.hpp"
-#include "algorithms/cpfa/tuning_config.hpp"
+#include "algorithms/training/parameter_space.hpp"
+#include "algorithms/training/tuning/tuning_config.hpp"
 #include "common/rng.hpp"
 
 namespace forage {
@@ -16,8 +16,9 @@ std::size_t tournament_winner(std::span<const double> fitness, int size, Rng& rn
 
 // The next population: the `elitism` best unchanged (best first), then children of two
 // tournament winners, crossed over and mutated.
-std::vector<CpfaGenes> breed_next_generation(std::span<const CpfaGenes> population,
-                                             std::span<const double> fitness, const GaSettings& ga,
-                                             Rng& rng);
+std::vector<Genes> breed_next_generation(const ParameterSpace& space,
+                                         std::span<const Genes> population,
+                                         std::span<const double> fitness, const GaSettings& ga,
+                                         Rng& rng);
 
 }  // namespace forage

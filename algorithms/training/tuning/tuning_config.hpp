@@ -1,5 +1,5 @@
 #pragma once
-// The configuration of a CPFA tuning run (`forage evolve cpfa --config FILE`): which tuner, its
+// The configuration of a parameter tuning run (`forage evolve cpfa --config FILE`, `forage evolve levy ...`): which tuner, its
 // budget, and the evaluation (swarm, distribution, trials, world) that defines the fitness.
 //
 //   [tuner]       kind = "ga" | "nlopt", seed

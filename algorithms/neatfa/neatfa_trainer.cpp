@@ -1,0 +1,70 @@
+#include "algorithms/neatfa/neatfa_trainer.hpp"
+
+#include <fmt/format.h>
+
+#include "algorithms/neatfa/neatfa_evolution.hpp"
+#include "common/atomic_file.hpp"
+#include "common/limits.hpp"
+
+namespace forage {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr BudgetKey kBudget[] = {
+    {"population", 100, 2, kMaxPopulation, true, "NEAT population"},
+    {"generations", 300, 1, kMaxGenerations, true, "NEAT generations"},
+    {"trials", 10, 1, 10000, true, "trials per genome (per distribution with fixed environments)"},
+};
+
+TrainOutcome outcome(RunOutcome o) {
+  return o == RunOutcome::finished ? TrainOutcome::finished : TrainOutcome::interrupted;
+}
+
+class NeatfaTrainer final : public Trainer {
+ public:
+  std::string summary() const override { return "Evolve a NeatFA network with NEAT"; }
+  std::span<const BudgetKey> budget_keys() const override { return kBudget; }
+  bool trains_on_several_distributions() const override { return true; }
+  std::string artifact() const override { return "champion.json"; }
+  std::string artifact_setting() const override { return "genome"; }
+
+  TrainOutcome train(const TrainingPlan& plan, const fs::path& dir, EvaluationBackend& backend,
+                     bool resume) const override {
+    toml::array distributions;
+    for (const auto& d : plan.distributions) distributions.push_back(d);
+    const toml::table evolution{{"seed", static_cast<int64_t>(plan.seed >> 1)},
+                                {"generations", plan.budget_int("generations")},
+                                {"robots", plan.robots},
+                                {"distributions", distributions},
+                                {"trials", plan.budget_int("trials")},
+                                {"environments", plan.environments},
+                                {"final_trials", 0}};
+    const toml::table config{
+        {"evolution", evolution},
+        {"neat", toml::table{{"population_size", plan.budget_int("population")}}},
+        {"world", plan.world}};
+    const auto c = read_neatfa_evolution_config(toml_text(config), (dir / "config.toml").string());
+    return outcome(run_neatfa_evolution(c, dir, backend, resume));
+  }
+
+  TrainOutcome evolve(const EvolveRequest& r, EvaluationBackend& backend) const override {
+    auto config = read_neatfa_evolution_config(read_file(r.config_file), r.config_file);
+    if (r.seed) {
+      // The seed is part of what a checkpoint must match: it heads the text.
+      config = read_neatfa_evolution_config(
+          fmt::format("# --seed {}\n{}", *r.seed, config.text), r.config_file);
+      config.seed = *r.seed;
+    }
+    return outcome(run_neatfa_evolution(config, r.out, backend, r.resume));
+  }
+};
+
+}  // namespace
+
+const Trainer* neatfa_trainer() {
+  static const NeatfaTrainer trainer;
+  return &trainer;
+}
+
+}  // namespace forage
