@@ -3,6 +3,7 @@
 #include "algorithms/cpfa/cpfa.hpp"
 #include "algorithms/cpfa/cpfa_trainer.hpp"
 #include "algorithms/ddsa/ddsa.hpp"
+#include "algorithms/levy/levy.hpp"
 #include "algorithms/neatfa/neatfa.hpp"
 #include "algorithms/neatfa/neatfa_trainer.hpp"
 #include "algorithms/random/random_walk.hpp"
@@ -22,6 +23,8 @@ const AlgorithmEntry kAlgorithms[] = {
      make_ddsa},
     {"neatfa", "recurrent neural controller evolved by NEAT (--genome FILE)",
      make_neatfa_from_settings, neatfa_trainer},
+    {"levy", "Levy walk: power-law steps, homing with a seed (mu, step_scale_m; GA-tuned)",
+     make_levy, levy_trainer},
 };
 }  // namespace
 
@@ -51,8 +54,7 @@ const Trainer* find_trainer(const std::string& name) {
 }
 
 void register_algorithm_jobs() {
-  register_trials_job([](const std::string& name, const std::map<std::string, std::string>& s,
-                         const WorldConfig& world) { return make_algorithm(name, s, world); });
+  register_trials_job(make_algorithm_from_map);
 }
 
 std::shared_ptr<const Algorithm> make_algorithm(const std::string& name, Settings settings,
@@ -67,9 +69,9 @@ std::shared_ptr<const Algorithm> make_algorithm(const std::string& name, Setting
   fail("unknown algorithm '{}' (expected one of: {})", name, fmt::join(algorithm_names(), ", "));
 }
 
-std::shared_ptr<const Algorithm> make_algorithm(const std::string& name,
-                                                const std::map<std::string, std::string>& settings,
-                                                const WorldConfig& world) {
+std::shared_ptr<const Algorithm> make_algorithm_from_map(
+    const std::string& name, const std::map<std::string, std::string>& settings,
+    const WorldConfig& world) {
   Settings s;
   for (const auto& [k, v] : settings) s.set(k, v);
   return make_algorithm(name, std::move(s), world);

@@ -39,8 +39,9 @@ void register_algorithm_jobs();
 // Unknown names and unknown or invalid settings are UserErrors.
 std::shared_ptr<const Algorithm> make_algorithm(const std::string& name, Settings settings,
                                                 const WorldConfig& world);
-std::shared_ptr<const Algorithm> make_algorithm(const std::string& name,
-                                                const std::map<std::string, std::string>& settings,
-                                                const WorldConfig& world);
+// The same from settings as data (an experiment file's, an evaluation payload's).
+std::shared_ptr<const Algorithm> make_algorithm_from_map(
+    const std::string& name, const std::map<std::string, std::string>& settings,
+    const WorldConfig& world);
 
 }  // namespace forage

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "algorithms/cpfa/parameters.hpp"
+#include "arena/geometry.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
 #include "common/toml_reader.hpp"

@@ -1,13 +1,23 @@
-// The CPFA tuners on tiny budgets: configuration checks, the GA improving on its initial
-// population, identical results for any thread count, NLopt within its budget.
+// The tuners on CPFA at tiny budgets: configuration checks, the GA improving on its initial
+// population, identical results for any thread count, NLopt within its budget, and stopped runs
+// that resume to exactly the uninterrupted run.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "algorithms/cpfa/parameters.hpp"
+#include "algorithms/registry.hpp"
 #include "algorithms/training/tuning/tuner.hpp"
+#include "algorithms/training/tuning/tuning_checkpoint.hpp"
+#include "common/interrupt.hpp"
+#include "common/atomic_file.hpp"
 #include "common/error.hpp"
 
 namespace forage {
 namespace {
+
+// Evaluations run through the trials job, which builds algorithms with the registry.
+const bool kJobsRegistered = (register_algorithm_jobs(), true);
 
 // Short trials keep each run well under a second.
 std::string ga_config(int population, int generations, double duration_s) {
@@ -134,6 +144,70 @@ TEST(CpfaNlopt, SeededRunsRepeat) {
   const TuningResult b = run_nlopt(cpfa_parameter_space(), c, *two, nullptr, nullptr);
   EXPECT_EQ(a.progress.best.genes, b.progress.best.genes);
   EXPECT_EQ(a.progress.best.fitness, b.progress.best.fitness);
+}
+
+// Requests a stop after the given row (as SIGINT would).
+struct StopAfterRow final : TuningObserver {
+  std::size_t row;
+  explicit StopAfterRow(std::size_t r) : row(r) {}
+  void on_row(const TuningProgress& p) override {
+    if (p.rows.size() == row) request_stop();
+  }
+};
+
+void expect_same_run(const TuningResult& a, const TuningResult& b) {
+  ASSERT_EQ(a.progress.rows.size(), b.progress.rows.size());
+  for (std::size_t i = 0; i < a.progress.rows.size(); ++i) {
+    EXPECT_EQ(a.progress.rows[i].best, b.progress.rows[i].best) << i;
+    EXPECT_EQ(a.progress.rows[i].mean, b.progress.rows[i].mean) << i;
+    EXPECT_EQ(a.progress.rows[i].stddev, b.progress.rows[i].stddev) << i;
+    EXPECT_EQ(a.progress.rows[i].evaluations, b.progress.rows[i].evaluations) << i;
+  }
+  EXPECT_EQ(a.progress.best.genes, b.progress.best.genes);
+  EXPECT_EQ(a.progress.best.fitness, b.progress.best.fitness);
+  EXPECT_EQ(a.progress.best.how, b.progress.best.how);
+  EXPECT_EQ(a.progress.evaluations, b.progress.evaluations);
+  EXPECT_EQ(a.stop_reason, b.stop_reason);
+}
+
+TEST(Tuners, StoppedAndResumedRunsEqualAnUninterruptedOne) {
+  const ParameterSpace& space = cpfa_parameter_space();
+  auto backend = make_thread_backend(2);
+  for (const std::string& text : {ga_config(8, 5, 120), nlopt_config("GN_CRS2_LM", 40),
+                                  nlopt_config("GN_ISRES", 40)}) {
+    const TuningConfig c = parse_tuning_config(text, "tune.toml");
+    const TuningResult whole = run_tuner(space, c, *backend);
+    StopAfterRow stop(2);
+    const TuningResult part = run_tuner(space, c, *backend, &stop);
+    clear_stop_request();
+    ASSERT_TRUE(part.interrupted) << text;
+    ASSERT_EQ(part.progress.rows.size(), 2u) << text;
+    // Through the checkpoint file, as a resumed process would read it.
+    const auto file = std::filesystem::path(::testing::TempDir()) / "tuning-checkpoint.json";
+    save_tuning_checkpoint(file, text, part.progress);
+    const TuningProgress loaded = load_tuning_checkpoint(file, text);
+    const TuningResult resumed = run_tuner(space, c, *backend, nullptr, &loaded);
+    EXPECT_FALSE(resumed.interrupted);
+    expect_same_run(whole, resumed);
+  }
+}
+
+TEST(Tuners, CheckpointsRefuseAnotherConfigurationOrAnotherTuner) {
+  const ParameterSpace& space = cpfa_parameter_space();
+  auto backend = make_thread_backend(2);
+  const std::string ga = ga_config(6, 3, 60);
+  const TuningConfig c = parse_tuning_config(ga, "tune.toml");
+  StopAfterRow stop(1);
+  const TuningResult part = run_tuner(space, c, *backend, &stop);
+  clear_stop_request();
+  const auto file = std::filesystem::path(::testing::TempDir()) / "tuning-checkpoint-2.json";
+  save_tuning_checkpoint(file, ga, part.progress);
+  EXPECT_THROW(load_tuning_checkpoint(file, ga + "\n# edited\n"), UserError);
+  // A GA's state handed to NLopt is refused with a message, not a crash.
+  const TuningConfig nlopt = parse_tuning_config(nlopt_config("GN_ESCH", 10), "nlopt.toml");
+  EXPECT_THROW(run_tuner(space, nlopt, *backend, nullptr, &part.progress), UserError);
+  write_file_atomically(file, "{\"format\": \"forage-tuning-checkpoint\", \"version\": 1}");
+  EXPECT_THROW(load_tuning_checkpoint(file, ga), UserError);
 }
 
 }  // namespace

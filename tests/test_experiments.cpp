@@ -67,9 +67,9 @@ class Experiments : public ::testing::Test {
 fs::path* Experiments::root_ = nullptr;
 
 TEST_F(Experiments, WriteWellFormedTidyCsvs) {
-  // experiment 1: 9 sizes x (neatfa + cpfa at their training size, ddsa) x 2 trials.
+  // experiment 1: 9 sizes x (neatfa, cpfa and levy at their training size, ddsa) x 2 trials.
   const std::map<std::string, std::size_t> expected_rows{
-      {"experiment1", 9 * 3 * 2},
+      {"experiment1", 9 * 4 * 2},
       // 3 controllers x 3 distributions, with and without pheromones; experiment 1's 9
       // controllers with and without.
       {"experiment2", (9 + 9 + 9 + 9) * 2},
@@ -102,9 +102,10 @@ TEST_F(Experiments, BaselinesShareTheEnvironments) {
   for (const auto& row : read_csv(*root_ / "experiment1" / "trials.csv")) {
     if (row[7] == "6") seeds_by_controller[row[2]].insert(row[9]);
   }
-  ASSERT_EQ(seeds_by_controller.size(), 3u);
+  ASSERT_EQ(seeds_by_controller.size(), 4u);
   EXPECT_EQ(seeds_by_controller["neatfa"], seeds_by_controller["ddsa"]);
   EXPECT_EQ(seeds_by_controller["cpfa"], seeds_by_controller["ddsa"]);
+  EXPECT_EQ(seeds_by_controller["levy"], seeds_by_controller["ddsa"]);
 }
 
 TEST_F(Experiments, RefuseToOverwriteAFinishedRun) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "algorithms/neatfa/neatfa_evolution.hpp"
+#include "algorithms/registry.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
@@ -10,6 +11,9 @@
 
 namespace forage {
 namespace {
+
+// Evaluations run through the trials job, which builds algorithms with the registry.
+const bool kJobsRegistered = (register_algorithm_jobs(), true);
 namespace fs = std::filesystem;
 
 const char* kSmoke = forage::testing::kSmokeNeatfaEvolution;

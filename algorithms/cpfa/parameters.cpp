@@ -38,16 +38,24 @@ const ParameterSpace& cpfa_parameter_space() {
   return kSpace;
 }
 
-CpfaParams read_cpfa_params(TomlReader& table) {
+namespace {
+
+CpfaParams params_of(const Genes& genes) {
   CpfaParams params;
-  for (std::size_t i = 0; i < std::size(kFields); ++i) {
-    const ParameterInfo& p = kSpace.parameters[i];
-    if (!table.get(p.key, params.*kFields[i], p.lo, p.hi)) {
-      table.error(p.key, fmt::format("missing ({}, in [{}, {}])", p.description, p.lo, p.hi));
-    }
-  }
-  table.finish();
+  for (std::size_t i = 0; i < std::size(kFields); ++i) params.*kFields[i] = genes[i];
   return params;
+}
+
+Genes genes_of(const CpfaParams& params) {
+  Genes genes;
+  for (const auto field : kFields) genes.push_back(params.*field);
+  return genes;
+}
+
+}  // namespace
+
+CpfaParams read_cpfa_params(TomlReader& table) {
+  return params_of(read_parameters(kSpace, table));
 }
 
 CpfaParams load_cpfa_params(const std::filesystem::path& path) {
@@ -73,13 +81,9 @@ std::filesystem::path resolve_cpfa_params_file(const std::string& name_or_path) 
 }
 
 CpfaParams take_cpfa_params(Settings& settings) {
-  CpfaParams params =
+  const CpfaParams file =
       load_cpfa_params(resolve_cpfa_params_file(settings.take_string("params", "published")));
-  for (std::size_t i = 0; i < std::size(kFields); ++i) {
-    const ParameterInfo& p = kSpace.parameters[i];
-    params.*kFields[i] = settings.take_number(p.key, params.*kFields[i], p.lo, p.hi);
-  }
-  return params;
+  return params_of(take_parameters(kSpace, settings, genes_of(file)));
 }
 
 }  // namespace forage

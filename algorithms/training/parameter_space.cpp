@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "common/rng.hpp"
+#include "common/settings.hpp"
+#include "common/toml_reader.hpp"
 
 namespace forage {
 
@@ -47,6 +49,27 @@ std::string format_parameter_file(const ParameterSpace& space, const Genes& gene
     out += fmt::format("{} = {}  # {}\n", p.key, genes[i], p.description);
   }
   return out;
+}
+
+Genes read_parameters(const ParameterSpace& space, TomlReader& table) {
+  Genes genes;
+  for (const ParameterInfo& p : space.parameters) {
+    double value = 0.0;
+    if (!table.get(p.key, value, p.lo, p.hi)) {
+      table.error(p.key, fmt::format("missing ({}, in [{}, {}])", p.description, p.lo, p.hi));
+    }
+    genes.push_back(value);
+  }
+  table.finish();
+  return genes;
+}
+
+Genes take_parameters(const ParameterSpace& space, Settings& settings, Genes genes) {
+  for (std::size_t i = 0; i < genes.size(); ++i) {
+    const ParameterInfo& p = space.parameters[i];
+    genes[i] = settings.take_number(p.key, genes[i], p.lo, p.hi);
+  }
+  return genes;
 }
 
 }  // namespace forage

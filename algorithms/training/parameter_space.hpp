@@ -12,6 +12,8 @@
 namespace forage {
 
 class Rng;
+class Settings;
+class TomlReader;
 
 // How the GA draws a parameter for its initial population.
 enum class InitialDraw { uniform, exponential };
@@ -44,5 +46,11 @@ std::map<std::string, std::string> genes_to_settings(const ParameterSpace& space
 // parameter, written so that reading them back gives the same doubles.
 std::string format_parameter_file(const ParameterSpace& space, const Genes& genes,
                                   std::string_view comment);
+
+// Reads every parameter of the space from `table` (a parameter file); a missing key, a key out of
+// bounds or an unknown key is a UserError naming the parameter and the file.
+Genes read_parameters(const ParameterSpace& space, TomlReader& table);
+// `genes` with any parameter given as a setting (`--set mu=1.5`) over it.
+Genes take_parameters(const ParameterSpace& space, Settings& settings, Genes genes);
 
 }  // namespace forage

@@ -10,18 +10,22 @@
 namespace forage::cli {
 
 void ScenarioOptions::add_to(CLI::App& c) {
-  c.add_option("--algorithm,-a", algorithm, "Algorithm: " + fmt::format("{}", fmt::join(algorithm_names(), ", ")))
+  c.add_option("--algorithm,-a", algorithm,
+               "Algorithm: " + fmt::format("{}", fmt::join(algorithm_names(), ", ")))
       ->capture_default_str();
-  c.add_option("--distribution,-d", distribution, "Seed distribution: random, semi-clustered, clustered")
+  c.add_option("--distribution,-d", distribution,
+               "Seed distribution: random, semi-clustered, clustered")
       ->capture_default_str();
   c.add_option("--robots,-n", robots, "Swarm size")->capture_default_str();
   c.add_option("--seed,-s", seed, "Master seed (every trial's seed is derived from it)")
       ->capture_default_str();
-  c.add_option("--duration", duration_s, "Trial length in simulated seconds (default: the world's, 1800)");
+  c.add_option("--duration", duration_s,
+               "Trial length in simulated seconds (default: the world's, 1800)");
   c.add_option("--physics", physics, "Physics engine: kinematic or box2d")->capture_default_str();
   c.add_option("--config", config_file, "World configuration file (TOML, a [world] table)")
       ->check(non_empty());
-  c.add_option("--params", params_file, "Algorithm parameter file (CPFA: 7 parameters, TOML)")
+  c.add_option("--params", params_file,
+               "Tuned parameter file (CPFA, Levy: TOML, the best.toml of forage evolve)")
       ->check(non_empty());
   c.add_option("--genome", genome_file, "Evolved network (NeatFA: genome JSON)")
       ->check(non_empty());

@@ -384,7 +384,7 @@ ExperimentPlan plan_experiment(const ExperimentSpec& spec, const ExperimentOptio
         if (v.controller != name) continue;
         found = true;
         if (!trained_here || v.train != "evolve") {
-          make_algorithm(v.algorithm, settings_of(v, e), plan.world);
+          make_algorithm_from_map(v.algorithm, settings_of(v, e), plan.world);
         }
         const std::vector<int> sizes = e.at_training_size && v.trained_robots > 0
                                            ? std::vector<int>{v.trained_robots}

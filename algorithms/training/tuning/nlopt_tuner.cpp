@@ -100,8 +100,11 @@ struct Objective {
 
 double objective(unsigned n, const double* x, double* /*gradient*/, void* data) {
   auto& o = *static_cast<Objective*>(data);
-  // Some algorithms (CRS2) finish a step past maxeval: the budget is a hard limit here.
-  if (o.evaluations() >= o.config->nlopt.evaluations) throw nlopt::forced_stop();
+  // Some algorithms (CRS2) finish a step past maxeval, or past a forced stop: the budget and a
+  // stop are hard limits here.
+  if (o.evaluations() >= o.config->nlopt.evaluations || o.result.interrupted) {
+    throw nlopt::forced_stop();
+  }
   try {
     return o.evaluate(clamp_to_bounds(*o.space, Genes(x, x + n)));
   } catch (const nlopt::forced_stop&) {

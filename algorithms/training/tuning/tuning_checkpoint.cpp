@@ -13,14 +13,15 @@ namespace {
 
 constexpr const char* kFormat = "forage-tuning-checkpoint";
 
+// Wall-clock times stay out (timing.csv has them): the checkpoint is reproducible byte for byte.
 json row_json(const TuningRow& r) {
-  return {r.generation, r.best, r.mean, r.stddev, r.evaluations, r.wall_seconds};
+  return {r.generation, r.best, r.mean, r.stddev, r.evaluations};
 }
 
 TuningRow row_from(const json& j, const std::string& where) {
-  if (!j.is_array() || j.size() != 6) fail("{}: a row is an array of 6 numbers", where);
+  if (!j.is_array() || j.size() != 5) fail("{}: a row is an array of 5 numbers", where);
   for (const json& v : j) {
-    if (!v.is_number()) fail("{}: a row is an array of 6 numbers", where);
+    if (!v.is_number()) fail("{}: a row is an array of 5 numbers", where);
   }
   return {static_cast<int>(json_field::element(j, 0, where, 0, std::numeric_limits<int>::max())),
           j[1].get<double>(),
@@ -28,7 +29,7 @@ TuningRow row_from(const json& j, const std::string& where) {
           j[3].get<double>(),
           static_cast<long>(
               json_field::element(j, 4, where, 0, std::numeric_limits<int64_t>::max())),
-          j[5].get<double>()};
+          0.0};
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // A tuning run's checkpoint.json: its configuration and its progress (tuner.hpp), written after
 // every row, last, so that it never refers to outputs that are not on disk. Doubles are written
-// in their shortest round-trip form: a resumed run continues from the same bits.
+// in their shortest round-trip form: a resumed run continues from the same bits. Wall-clock
+// times are not in it (the rows read back have wall_seconds 0): they are timing.csv's.
 #include <filesystem>
 #include <string>
 

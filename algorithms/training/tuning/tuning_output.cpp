@@ -1,5 +1,8 @@
 #include "algorithms/training/tuning/tuning_output.hpp"
 
+#include <cstdio>
+#include <sstream>
+
 #include <fmt/format.h>
 
 #include "algorithms/training/tuning/tuning_checkpoint.hpp"
@@ -43,6 +46,21 @@ std::string run_identity(const TuningConfig& c) {
   return fmt::format("seed {}\n{}", c.seed, c.text);
 }
 
+// The wall times of a resumed run's rows, from its timing.csv (a missing one counts as 0).
+void read_wall_seconds(const fs::path& path, std::vector<TuningRow>& rows) {
+  if (!fs::exists(path)) return;
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::size_t g = 0;
+    double seconds = 0;
+    if (std::sscanf(line.c_str(), "%zu,%lf", &g, &seconds) == 2 && g < rows.size()) {
+      rows[g].wall_seconds = seconds;
+    }
+  }
+}
+
 }  // namespace
 
 std::string describe_tuned_set(const ParameterSpace& space, const TuningConfig& c,
@@ -77,6 +95,7 @@ TuningOutput::TuningOutput(fs::path dir, const ParameterSpace& space, const Tuni
       fail("--out {}: no checkpoint.json to resume from", dir_.string());
     }
     resumed_ = load_tuning_checkpoint(dir_ / "checkpoint.json", run_identity(config));
+    read_wall_seconds(dir_ / "timing.csv", resumed_->rows);
     std::string generations = std::string(kGenerationsHeader) + "\n";
     std::string timing = std::string(kTimingHeader) + "\n";
     for (const TuningRow& r : resumed_->rows) {
@@ -91,11 +110,18 @@ TuningOutput::TuningOutput(fs::path dir, const ParameterSpace& space, const Tuni
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) fail("--out {}: cannot create the folder: {}", dir_.string(), ec.message());
-  if (fs::exists(dir_ / "generations.csv")) {
-    fail("--out {}: already holds a tuning run (generations.csv); pass --resume to continue it, "
-         "or choose another folder",
+  // A generations.csv with its header alone is a run stopped before its first row: it starts
+  // again. Anything more is a run, never overwritten.
+  const fs::path generations = dir_ / "generations.csv";
+  const bool started = fs::exists(dir_ / "checkpoint.json") ||
+                       (fs::exists(generations) && read_file(generations) != std::string(kGenerationsHeader) + "\n");
+  if (started) {
+    fail("--out {}: already holds a tuning run; pass --resume to continue it, or choose another "
+         "folder",
          dir_.string());
   }
+  fs::remove(generations);
+  fs::remove(dir_ / "timing.csv");
   // The text as given, headed by the command, whose --seed may override tuner.seed.
   write_file_atomically(dir_ / "config.toml", fmt::format("# run as: {} (seed {})\n{}", command_,
                                                           config.seed, config.text));

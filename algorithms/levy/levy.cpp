@@ -1,0 +1,86 @@
+#include "algorithms/levy/levy.hpp"
+
+#include <cmath>
+
+#include "algorithms/levy/levy_params.hpp"
+#include "algorithms/navigation/navigation.hpp"
+#include "algorithms/training/tuning/tuning_trainer.hpp"
+#include "arena/per_robot_controller.hpp"
+#include "common/rng.hpp"
+
+namespace forage {
+namespace {
+
+constexpr Vec2 kNestCentre{0.0, 0.0};
+
+struct LevyModel {
+  LevyParams params;
+  double longest_step_m = 0.0;  // the arena's diagonal: no step needs to be longer
+  NavigationParams navigation;
+};
+
+class LevyBrain {
+ public:
+  LevyBrain(const LevyModel& m, const TrialContext& t, int robot)
+      : m_(&m),
+        nav_(m.navigation),
+        rng_(derive_seed(t.trial_seed, {kTagController, static_cast<uint64_t>(robot)})) {}
+
+  RobotCommand step(const RobotObservation& o, const World&) {
+    if (o.holding != homing_ || nav_.arrived()) {
+      homing_ = o.holding;
+      if (homing_) {
+        nav_.go_to(kNestCentre, o);
+      } else {
+        nav_.go_to(o.position + step_length() * unit(rng_.uniform(0.0, 2 * kPi)), o);
+      }
+    }
+    RobotCommand c = nav_.step(o);
+    c.looking = !homing_;  // a robot carrying a seed home does not look for another
+    return c;
+  }
+
+  std::string_view state_name() const { return homing_ ? "returning" : "searching"; }
+
+ private:
+  double step_length() {
+    return levy_step_length(m_->params, 1.0 - rng_.uniform(), m_->longest_step_m);
+  }
+
+  const LevyModel* m_;
+  Navigator nav_;
+  Rng rng_;
+  bool homing_ = false;
+};
+
+class Levy final : public Algorithm {
+ public:
+  explicit Levy(const LevyModel& m) : m_(m) {}
+  std::string name() const override { return "levy"; }
+  unsigned sensors() const override { return navigation_sensors(m_.navigation); }
+  std::unique_ptr<SwarmController> make_controller() const override {
+    return std::make_unique<PerRobotController<LevyBrain, LevyModel>>(m_);
+  }
+
+ private:
+  LevyModel m_;
+};
+
+}  // namespace
+
+std::shared_ptr<const Algorithm> make_levy(Settings& s, const WorldConfig& world) {
+  LevyModel m;
+  m.params = take_levy_params(s);
+  m.longest_step_m = 2 * std::sqrt(2.0) * world.arena_half_m;
+  m.navigation = navigation_params_for(world);
+  take_navigation_settings(s, m.navigation);
+  return std::make_shared<Levy>(m);
+}
+
+const Trainer* levy_trainer() {
+  static const ParameterTrainer trainer(
+      levy_parameter_space(), "Tune the Levy walk's mu and step scale (GA or NLopt, per [tuner])");
+  return &trainer;
+}
+
+}  // namespace forage
