@@ -33,7 +33,8 @@ float pm1(bool b) {
 
 }  // namespace
 
-void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
+void World::observe(unsigned sensors, std::span<RobotObservation> out, StepContext& context) const {
+  check_context(context);
   const WorldConfig& c = *config_;
   const std::size_t n = poses_.size();
   if (sensors & kSenseLight) {
@@ -41,16 +42,18 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     // the nest and delta the angle between the eye's axis and the bearing to the nest. In passes
     // over all robots: the square roots and divisions vectorise, and the libm calls then find
     // their arguments ready instead of each waiting for its own chain.
-    light_strength_.resize(n);
-    light_bearing_.resize(n);
+    std::vector<double>& strength = context.light_strength_;
+    std::vector<double>& bearing = context.light_bearing_;
+    strength.resize(n);
+    bearing.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 p = poses_[i].position;
-      light_strength_[i] = -2.0 * std::sqrt(p.norm2() + c.light_height_m * c.light_height_m) / 3.0;
+      strength[i] = -2.0 * std::sqrt(p.norm2() + c.light_height_m * c.light_height_m) / 3.0;
     }
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 p = poses_[i].position;
-      light_strength_[i] = std::exp(light_strength_[i]);  // the exponent, then the strength
-      light_bearing_[i] = std::atan2(-p.y, -p.x);
+      strength[i] = std::exp(strength[i]);  // the exponent, then the strength
+      bearing[i] = std::atan2(-p.y, -p.x);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -65,8 +68,8 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     o.inputs.fill(0.0f);
     o.inputs[kInBias] = 1.0f;
     if (sensors & kSenseLight) {
-      const double strength = light_strength_[i];
-      const double to_nest = light_bearing_[i] - pose.heading_rad;
+      const double strength = context.light_strength_[i];
+      const double to_nest = context.light_bearing_[i] - pose.heading_rad;
       for (int e = 0; e < 4; ++e) {
         const double delta = std::abs(wrap_angle(to_nest - kEyeOffsets[e]));
         o.inputs[kInLightFront + e] = static_cast<float>(
@@ -90,12 +93,12 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out) const {
     }
     if (sensors & kSenseHolding) o.inputs[kInHolding] = pm1(o.holding);
     if (sensors & kSenseSeedHere) {
-      o.inputs[kInSeedHere] = pm1(!known_no_seed_within_reach(static_cast<int>(i)) &&
+      o.inputs[kInSeedHere] = pm1(!known_no_seed_within_reach(static_cast<int>(i), context) &&
                                   any_seed_on_ground_within(pose.position, sensing_.radius_m));
     }
     if (sensors & kSensePheromone) {
-      o.inputs[kInPheromoneHere] =
-          pm1(pheromones_.any_within(pose.position, c.pheromone_sense_radius_m, &sense_hint_[i]));
+      o.inputs[kInPheromoneHere] = pm1(pheromones_.any_within(
+          pose.position, c.pheromone_sense_radius_m, &context.sense_hint_[i]));
     }
   }
 }

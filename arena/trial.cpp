@@ -38,9 +38,11 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
   const unsigned sensors = algorithm.sensors();
 
   std::vector<std::unique_ptr<World>> worlds;
+  std::vector<StepContext> steps;  // each world's look-up caches
   std::vector<const World*> views;
   std::vector<TrialContext> contexts;
   worlds.reserve(k_trials);
+  steps.reserve(k_trials);
   for (const TrialSpec& t : trials) {
     WorldSetup ws;
     ws.config = &config;
@@ -51,6 +53,7 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
     ws.pheromone_decay_per_s = algorithm.pheromone_decay_per_s(config);
     ws.sensing = seed_sensing_for(algorithm, config);
     worlds.push_back(std::make_unique<World>(ws));
+    steps.emplace_back(*worlds.back());
     views.push_back(worlds.back().get());
     contexts.push_back({t.seed, robots, worlds.back().get()});
   }
@@ -78,13 +81,13 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
   for (int64_t tick = 0; tick < max_ticks && running > 0; ++tick) {
     for (std::size_t t = 0; t < k_trials; ++t) {
       if (active[t]) {
-        worlds[t]->observe(sensors, std::span(observations).subspan(t * robots, robots));
+        worlds[t]->observe(sensors, std::span(observations).subspan(t * robots, robots), steps[t]);
       }
     }
     controller->act(views, active, observations, commands);
     for (std::size_t t = 0; t < k_trials; ++t) {
       if (!active[t]) continue;
-      worlds[t]->step(std::span(commands).subspan(t * robots, robots));
+      worlds[t]->step(std::span(commands).subspan(t * robots, robots), steps[t]);
       if (observer) observer->on_tick(static_cast<int>(t), *worlds[t], *controller);
       if (config.end_when_all_delivered && worlds[t]->all_delivered()) finish(t);
     }

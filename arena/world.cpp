@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
 
 #include "arena/seed_layout.hpp"
 #include "common/error.hpp"
@@ -99,15 +100,26 @@ World::World(const WorldSetup& s)
   picked_up_.assign(n, 0);
   delivered_.assign(n, 0);
   wheels_.resize(n);
-  sense_hint_.assign(n, -1);
-  seed_free_centre_.resize(n);
-  seed_free_state_.assign(n, 0);
-  lay_hint_.assign(n, -1);
   physics_ = make_physics_engine(s.physics, *config_, poses_);
   index_robots();
 }
 
-void World::step(std::span<const RobotCommand> commands) {
+StepContext::StepContext(const World& world) : world_(&world) {
+  const std::size_t n = static_cast<std::size_t>(world.robot_count());
+  sense_hint_.assign(n, -1);
+  lay_hint_.assign(n, -1);
+  seed_free_centre_.resize(n);
+  seed_free_state_.assign(n, 0);
+}
+
+void World::check_context(const StepContext& context) const {
+  // Another world's seed-free zones would be wrong here (a World never moves: it cannot be
+  // copied or moved, so its address names it).
+  if (context.world_ != this) throw std::logic_error("a StepContext made for another world");
+}
+
+void World::step(std::span<const RobotCommand> commands, StepContext& context) {
+  check_context(context);
   const double vmax = config_->max_wheel_speed_mps;
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     const RobotCommand& c = commands[i];
@@ -115,13 +127,13 @@ void World::step(std::span<const RobotCommand> commands) {
     auto clamp = [vmax](double v) { return std::isfinite(v) ? std::clamp(v, -vmax, vmax) : 0.0; };
     wheels_[i] = {clamp(c.left_mps), clamp(c.right_mps)};
   }
-  lay_pheromones(commands);
+  lay_pheromones(commands, context);
   // Pickup is checked on the ticks of the sensing period, counted on the tick the controllers saw.
   const bool pickup_tick = tick_ % sensing_.period_ticks == 0;
   physics_->step(poses_, wheels_, near_);
   index_robots();
   ++tick_;
-  pick_up_and_deliver(commands, pickup_tick);
+  pick_up_and_deliver(commands, pickup_tick, context);
   pheromones_.expire(tick_);
 #if !defined(NDEBUG) || defined(FORAGE_CHECK_INVARIANTS)
   if (!conservation_holds()) throw std::logic_error("seed conservation violated");
@@ -142,7 +154,7 @@ void World::index_robots() {
   near_.build(neighbours_, poses_.size(), near_half_m_);
 }
 
-void World::lay_pheromones(std::span<const RobotCommand> commands) {
+void World::lay_pheromones(std::span<const RobotCommand> commands, StepContext& context) {
   const WorldConfig& c = *config_;
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     const RobotCommand& command = commands[i];
@@ -151,10 +163,10 @@ void World::lay_pheromones(std::span<const RobotCommand> commands) {
       if (c.pheromone_reinforcement) {
         pheromones_.refresh_within(p, c.pheromone_refresh_radius_m, tick_);
       }
-      if (!pheromones_.any_within(p, c.pheromone_lay_clearance_m, &lay_hint_[i])) {
+      if (!pheromones_.any_within(p, c.pheromone_lay_clearance_m, &context.lay_hint_[i])) {
         pheromones_.lay(p, tick_);
         // The robot sits on its new marker: the best hint for its next look-ups.
-        lay_hint_[i] = sense_hint_[i] = pheromones_.laid_total() - 1;
+        context.lay_hint_[i] = context.sense_hint_[i] = pheromones_.laid_total() - 1;
       }
     } else if (command.lay == LayPheromone::at_point && std::isfinite(command.pheromone_point.x) &&
                std::isfinite(command.pheromone_point.y)) {
@@ -163,7 +175,8 @@ void World::lay_pheromones(std::span<const RobotCommand> commands) {
   }
 }
 
-void World::pick_up_and_deliver(std::span<const RobotCommand> commands, bool pickup_tick) {
+void World::pick_up_and_deliver(std::span<const RobotCommand> commands, bool pickup_tick,
+                                StepContext& context) {
   events_.clear();
   const double pick2 = sensing_.radius_m * sensing_.radius_m;
   const double nest2 = config_->nest_radius_m * config_->nest_radius_m;
@@ -173,7 +186,7 @@ void World::pick_up_and_deliver(std::span<const RobotCommand> commands, bool pic
     const Vec2 p = poses_[i].position;
     if (carrying_[i] < 0) {
       if (!pickup_tick || !commands[i].looking) continue;
-      if (known_no_seed_within_reach(static_cast<int>(i))) continue;
+      if (known_no_seed_within_reach(static_cast<int>(i), context)) continue;
       // The nearest seed on the ground within reach (lowest index on a tie).
       int best = -1;
       double best_d2 = 0.0;
@@ -221,14 +234,14 @@ int World::count_seeds_on_ground_within(Vec2 p, double radius) const {
 // robot has left its zone, or has none: it looks for a new one around it, unless it is still
 // waiting after a failed look (near seeds, where the wider look-up keeps failing, it is retried
 // only every few ticks).
-bool World::found_seed_free_zone(int i) const {
+bool World::found_seed_free_zone(int i, StepContext& context) const {
   constexpr double kSpare = 1e-6;
   constexpr int kRetryTicks = 8;
   const Vec2 p = poses_[i].position;
-  int& state = seed_free_state_[i];
+  int& state = context.seed_free_state_[i];
   if (state > 0 || ++state > 0) {  // invalid now, or its wait is over: try a new point
     if (!any_seed_on_ground_within(p, sensing_.radius_m + kSeedFreeMargin + kSpare)) {
-      seed_free_centre_[i] = p;
+      context.seed_free_centre_[i] = p;
       state = 1;
       return true;
     }

@@ -12,6 +12,7 @@
 #include "arena/pheromones.hpp"
 #include "arena/physics.hpp"
 #include "arena/spatial_grid.hpp"
+#include "arena/step_context.hpp"
 #include "common/rng.hpp"
 
 namespace forage {
@@ -53,9 +54,10 @@ class World {
   World& operator=(const World&) = delete;
 
   // Fills one observation per robot with the requested sensor groups (SensorGroup flags).
-  void observe(unsigned sensors, std::span<RobotObservation> out) const;
+  // `context` (made for this world) carries the look-up caches from call to call.
+  void observe(unsigned sensors, std::span<RobotObservation> out, StepContext& context) const;
   // Advances one tick: lays pheromones, moves robots, then pickups, deliveries and decay.
-  void step(std::span<const RobotCommand> commands);
+  void step(std::span<const RobotCommand> commands, StepContext& context);
 
   // Every seed delivered (the trial may end early).
   bool all_delivered() const { return deliveries_ == seed_count(); }
@@ -86,17 +88,19 @@ class World {
   bool conservation_holds() const;
 
  private:
-  void pick_up_and_deliver(std::span<const RobotCommand> commands, bool pickup_tick);
-  void lay_pheromones(std::span<const RobotCommand> commands);
+  void check_context(const StepContext& context) const;
+  void pick_up_and_deliver(std::span<const RobotCommand> commands, bool pickup_tick,
+                           StepContext& context);
+  void lay_pheromones(std::span<const RobotCommand> commands, StepContext& context);
   // Whether no ground seed lies within pickup reach of the robot, as far as its seed-free zone
-  // tells: inline while it stays in the zone, which is most ticks.
-  bool known_no_seed_within_reach(int robot) const {
-    return (seed_free_state_[robot] > 0 &&
-            distance2(poses_[robot].position, seed_free_centre_[robot]) <=
+  // in `context` tells: inline while it stays in the zone, which is most ticks.
+  bool known_no_seed_within_reach(int robot, StepContext& context) const {
+    return (context.seed_free_state_[robot] > 0 &&
+            distance2(poses_[robot].position, context.seed_free_centre_[robot]) <=
                 kSeedFreeMargin * kSeedFreeMargin) ||
-           found_seed_free_zone(robot);
+           found_seed_free_zone(robot, context);
   }
-  bool found_seed_free_zone(int robot) const;
+  bool found_seed_free_zone(int robot, StepContext& context) const;
   void index_robots();
   // With `sectors` the four range readings too; without, only the nearest obstacle (compiled
   // separately, so the obstacle-only sensing carries none of the sector work).
@@ -120,19 +124,6 @@ class World {
   std::vector<WheelSpeeds> wheels_;
   std::vector<SeedEvent> events_;
   PheromoneField pheromones_;
-  // Per robot, the pheromone marker its last "pheromone here" sensing and its last lay-clearance
-  // check found: look-up hints (PheromoneField::any_within), which change no answer, so the
-  // const observe() may update them.
-  mutable std::vector<int64_t> sense_hint_;
-  // Per robot, a point around which no seed lay on the ground within pickup radius + a margin
-  // when last looked (known_no_seed_within_reach), and whether it is valid (> 0) or how many
-  // ticks to wait before trying to find one again (<= 0). A cache, so the const observe() may
-  // update it.
-  mutable std::vector<Vec2> seed_free_centre_;
-  mutable std::vector<int> seed_free_state_;
-  // observe()'s scratch for the light sensor, per robot: exp(-2d/3) and the nest's bearing.
-  mutable std::vector<double> light_strength_, light_bearing_;
-  std::vector<int64_t> lay_hint_;
   std::unique_ptr<PhysicsEngine> physics_;
   // The robots' positions at the start of the tick, and each robot's neighbours in it: the
   // range sensors' look-up and the kinematic engine's broad phase. Rebuilt once per tick, after

@@ -25,16 +25,17 @@ void run_ticks(benchmark::State& state, const WorldConfig& config, double min_wh
                    config.pheromone_decay_per_s,
                    {config.pickup_radius_m, 1}};
   World world(setup);
+  StepContext context(world);
   std::vector<RobotObservation> obs(robots);
   std::vector<RobotCommand> cmd(robots);
   Rng rng(1);
   for (auto _ : state) {
-    world.observe(kSenseAll, obs);
+    world.observe(kSenseAll, obs, context);
     for (auto& c : cmd) {
       c = {
           rng.uniform(min_wheel_mps, 0.16), rng.uniform(min_wheel_mps, 0.16), LayPheromone::no, {}};
     }
-    world.step(cmd);
+    world.step(cmd, context);
   }
   state.SetItemsProcessed(state.iterations() * robots);  // robot-ticks
 }

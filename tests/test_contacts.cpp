@@ -32,7 +32,8 @@ TEST(MotorContacts, AParkedRobotTouchedByADrivingOneDoesNotMove) {
   // Robot 0 drives east into robot 1, parked 0.25 m ahead (centres 0.08 m apart at contact).
   const Vec2 parked{1.25, 0.0};
   auto w = scripted_world(c, {}, {RobotPose::at({1.0, 0.0}, 0.0), RobotPose::at(parked, 0.5)});
-  for (int t = 0; t < 16 * 5; ++t) w->step(std::vector{kForward, kStop});
+  StepContext context(*w);
+  for (int t = 0; t < 16 * 5; ++t) w->step(std::vector{kForward, kStop}, context);
   EXPECT_EQ(w->poses()[1].position, parked) << "the parked robot was displaced";
   EXPECT_NEAR(distance(w->poses()[0].position, parked), 2 * c.robot_radius_m, 1e-9);
   EXPECT_NEAR(w->poses()[0].position.y, 0.0, 1e-12);
@@ -41,7 +42,8 @@ TEST(MotorContacts, AParkedRobotTouchedByADrivingOneDoesNotMove) {
 TEST(MotorContacts, TwoRobotsHeadOnStallTouching) {
   const WorldConfig c;
   auto w = scripted_world(c, {}, {RobotPose::at({-0.3, 0.5}, 0.0), RobotPose::at({0.3, 0.5}, kPi)});
-  for (int t = 0; t < 16 * 10; ++t) w->step(std::vector{kForward, kForward});
+  StepContext context(*w);
+  for (int t = 0; t < 16 * 10; ++t) w->step(std::vector{kForward, kForward}, context);
   const Vec2 a = w->poses()[0].position, b = w->poses()[1].position;
   EXPECT_NEAR(a.x, -c.robot_radius_m, 1e-9);
   EXPECT_NEAR(b.x, c.robot_radius_m, 1e-9);
@@ -54,7 +56,8 @@ TEST(MotorContacts, SlidingPastIsKept) {
   // Robot 0 drives east, its line 0.1 m off robot 1's centre: it is deflected round, not stopped.
   const Vec2 parked{1.0, 0.1};
   auto w = scripted_world(c, {}, {RobotPose::at({0.5, 0.0}, 0.0), RobotPose::at(parked, 0.0)});
-  for (int t = 0; t < 16 * 8; ++t) w->step(std::vector{kForward, kStop});
+  StepContext context(*w);
+  for (int t = 0; t < 16 * 8; ++t) w->step(std::vector{kForward, kStop}, context);
   EXPECT_EQ(w->poses()[1].position, parked);
   EXPECT_GT(w->poses()[0].position.x, 1.2) << "the mover did not slide past";
 }
@@ -65,8 +68,9 @@ TEST(MotorContacts, ARobotDrivingIntoAParkedCrowdStopsAtIt) {
   std::vector<RobotPose> poses{RobotPose::at({0.0, 0.0}, 0.0)};
   for (int k = -1; k <= 1; ++k) poses.push_back(RobotPose::at({0.6, 0.17 * k}, 1.0));
   auto w = scripted_world(c, {}, poses);
+  StepContext context(*w);
   std::vector<RobotCommand> cmd{kForward, kStop, kStop, kStop};
-  for (int t = 0; t < 16 * 10; ++t) w->step(cmd);
+  for (int t = 0; t < 16 * 10; ++t) w->step(cmd, context);
   for (int k = 1; k <= 3; ++k) EXPECT_EQ(w->poses()[k].position, poses[k].position);
   EXPECT_NEAR(w->poses()[0].position.x, 0.6 - 2 * c.robot_radius_m, 1e-9);
   EXPECT_GE(min_gap(*w), -1e-9);
@@ -81,10 +85,11 @@ TEST(MotorContacts, ThirtyRobotsConvergingFormAJamThatPersists) {
     poses.push_back(RobotPose::at({1.5 * std::cos(a), 1.5 * std::sin(a)}, a + kPi));
   }
   auto w = scripted_world(c, {}, poses);
+  StepContext context(*w);
   std::vector<RobotCommand> cmd(30, kForward);
   std::vector<RobotPose> at_60s;
   for (int t = 1; t <= 16 * 300; ++t) {
-    w->step(cmd);
+    w->step(cmd, context);
     ASSERT_GE(min_gap(*w), -1e-9) << "overlap at tick " << t;
     if (t == 16 * 60) at_60s = w->poses();
   }
@@ -106,10 +111,11 @@ TEST(MotorContacts, NothingOverlapsInARandomCrowd) {
     }
   }
   auto w = scripted_world(c, {}, poses);
+  StepContext context(*w);
   for (int t = 0; t < 16 * 60; ++t) {
     std::vector<RobotCommand> cmd(poses.size());
     for (auto& k : cmd) k = {rng.uniform(-0.16, 0.16), rng.uniform(-0.16, 0.16), LayPheromone::no, {}};
-    w->step(cmd);
+    w->step(cmd, context);
     ASSERT_GE(min_gap(*w), -1e-9) << "tick " << t;
   }
 }
@@ -119,7 +125,8 @@ TEST(ShoveContacts, TheFirstSpecsRuleStillPushes) {
   c.contacts = ContactRule::shove;
   const Vec2 parked{1.25, 0.0};
   auto w = scripted_world(c, {}, {RobotPose::at({1.0, 0.0}, 0.0), RobotPose::at(parked, 0.5)});
-  for (int t = 0; t < 16 * 5; ++t) w->step(std::vector{kForward, kStop});
+  StepContext context(*w);
+  for (int t = 0; t < 16 * 5; ++t) w->step(std::vector{kForward, kStop}, context);
   EXPECT_GT(w->poses()[1].position.x, parked.x + 0.1);
 }
 
@@ -128,7 +135,8 @@ TEST(Box2dContacts, AStoppedRobotHoldsAgainstAPush) {
   const Vec2 parked{1.25, 0.0};
   auto w = scripted_world(c, {}, {RobotPose::at({1.0, 0.0}, 0.0), RobotPose::at(parked, 0.5)},
                           PhysicsKind::box2d);
-  for (int t = 0; t < 16 * 10; ++t) w->step(std::vector{kForward, kStop});
+  StepContext context(*w);
+  for (int t = 0; t < 16 * 10; ++t) w->step(std::vector{kForward, kStop}, context);
   // Equal motors: the push stalls once the impact's momentum is damped (under 2 cm).
   EXPECT_LT(distance(w->poses()[1].position, parked), 0.02);
   EXPECT_LT(w->poses()[0].position.x, parked.x - 0.14);
@@ -138,7 +146,8 @@ TEST(Box2dContacts, TwoRobotsHeadOnStall) {
   const WorldConfig c;
   auto w = scripted_world(c, {}, {RobotPose::at({-0.3, 0.5}, 0.0), RobotPose::at({0.3, 0.5}, kPi)},
                           PhysicsKind::box2d);
-  for (int t = 0; t < 16 * 10; ++t) w->step(std::vector{kForward, kForward});
+  StepContext context(*w);
+  for (int t = 0; t < 16 * 10; ++t) w->step(std::vector{kForward, kForward}, context);
   EXPECT_NEAR(w->poses()[0].position.x, -c.robot_radius_m, 0.01);
   EXPECT_NEAR(w->poses()[1].position.x, c.robot_radius_m, 0.01);
 }

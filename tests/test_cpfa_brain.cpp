@@ -86,15 +86,16 @@ class ScriptedTrial {
     ws.trial_seed = seed;
     ws.pheromone_decay_per_s = params.lambda_pd_per_s;
     world_ = std::make_unique<World>(ws);
+    context_ = std::make_unique<StepContext>(*world_);
     brain_ = std::make_unique<CpfaBrain>(model_, TrialContext{seed, 1, world_.get()}, 0);
   }
 
   void step() {
     RobotObservation o;
-    world_->observe(navigation_sensors(model_.navigation), {&o, 1});
+    world_->observe(navigation_sensors(model_.navigation), {&o, 1}, *context_);
     last_ = o;
     const RobotCommand c = brain_->step(o, *world_);
-    world_->step({&c, 1});
+    world_->step({&c, 1}, *context_);
   }
   // Steps until `done` holds (checked after each tick); false if it never did.
   bool run_until(const std::function<bool()>& done, int max_ticks = 16 * 600) {
@@ -124,6 +125,7 @@ class ScriptedTrial {
   WorldConfig config_;
   CpfaModel model_;
   std::unique_ptr<World> world_;
+  std::unique_ptr<StepContext> context_;
   std::unique_ptr<CpfaBrain> brain_;
   RobotObservation last_;
 };

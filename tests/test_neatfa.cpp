@@ -41,7 +41,8 @@ RobotCommand act_once(const Algorithm& a, World& w) {
   const TrialContext context{1, w.robot_count(), &w};
   controller->begin(std::span(&context, 1));
   std::vector<RobotObservation> obs(w.robot_count());
-  w.observe(a.sensors(), obs);
+  StepContext step_context(w);
+  w.observe(a.sensors(), obs, step_context);
   std::vector<RobotCommand> cmd(w.robot_count());
   const World* view = &w;
   const uint8_t active = 1;
@@ -113,10 +114,11 @@ TEST(Neatfa, ItsRobotsReallyMove) {
   std::vector<RobotCommand> cmd(6);
   const World* view = &w;
   const uint8_t active = 1;
+  StepContext step_context(w);
   for (int t = 0; t < 160; ++t) {
-    w.observe(a->sensors(), obs);
+    w.observe(a->sensors(), obs, step_context);
     controller->act(std::span(&view, 1), std::span(&active, 1), obs, cmd);
-    w.step(cmd);
+    w.step(cmd, step_context);
   }
   EXPECT_GT(distance(start, w.poses()[0].position), 0.1);
   EXPECT_GT(w.pheromones().size(), 0u);

@@ -22,7 +22,8 @@ class BothEngines : public ::testing::TestWithParam<PhysicsKind> {
 
   void drive(World& w, double left, double right, int ticks) {
     std::vector<RobotCommand> cmd(w.robot_count(), RobotCommand{left, right, LayPheromone::no, {}});
-    for (int t = 0; t < ticks; ++t) w.step(cmd);
+    StepContext context(w);
+    for (int t = 0; t < ticks; ++t) w.step(cmd, context);
   }
 
   WorldConfig config_;
@@ -78,6 +79,7 @@ TEST_P(BothEngines, RobotsNeverOverlapBeyondASmallTolerance) {
     poses.push_back(RobotPose::at({1.5 * std::cos(a), 1.5 * std::sin(a)}, a + kPi));
   }
   auto w = scripted_world(config_, {}, poses, GetParam());
+  StepContext context(*w);
   Rng rng(3);
   const double contact = 2 * config_.robot_radius_m;
   double worst = 0;
@@ -90,7 +92,7 @@ TEST_P(BothEngines, RobotsNeverOverlapBeyondASmallTolerance) {
       const double turn = std::clamp(e, -1.0, 1.0) * 0.05 + rng.uniform(-0.01, 0.01);
       cmd[i] = {0.14 - turn, 0.14 + turn, LayPheromone::no, {}};
     }
-    w->step(cmd);
+    w->step(cmd, context);
     for (int i = 0; i < 30; ++i) {
       for (int j = i + 1; j < 30; ++j) {
         worst = std::max(worst, contact - distance(w->poses()[i].position, w->poses()[j].position));

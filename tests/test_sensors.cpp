@@ -12,7 +12,8 @@ using testing::scripted_world;
 
 RobotObservation observe_robot(World& w, int i) {
   std::vector<RobotObservation> obs(w.robot_count());
-  w.observe(kSenseAll, obs);
+  StepContext context(w);
+  w.observe(kSenseAll, obs, context);
   return obs[i];
 }
 
@@ -85,8 +86,9 @@ TEST(Sensors, CompassBiasAndBinaryInputs) {
 
   // On top of two seeds: picks one up, still senses the other.
   auto on_seeds = scripted_world(c, {{2.0, 2.0}, {2.05, 2.0}}, {RobotPose::at({2.0, 2.0}, 0)});
+  StepContext on_seeds_context(*on_seeds);
   std::vector<RobotCommand> lay{{0, 0, LayPheromone::here, {}}};
-  on_seeds->step(lay);
+  on_seeds->step(lay, on_seeds_context);
   o = observe_robot(*on_seeds, 0);
   EXPECT_TRUE(o.holding);
   EXPECT_TRUE(o.picked_up);
@@ -99,7 +101,8 @@ TEST(Sensors, UnrequestedGroupsStayZero) {
   const WorldConfig c;
   auto w = scripted_world(c, {}, {RobotPose::at({1, 0}, kPi)});
   std::vector<RobotObservation> obs(1);
-  w->observe(kSenseCompass, obs);
+  StepContext context(*w);
+  w->observe(kSenseCompass, obs, context);
   EXPECT_EQ(obs[0].inputs[kInLightFront], 0.0f);
   EXPECT_EQ(obs[0].inputs[kInHolding], 0.0f);
   EXPECT_NEAR(obs[0].inputs[kInCompassWest], 1.0, 1e-6);

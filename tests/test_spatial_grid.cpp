@@ -150,8 +150,9 @@ TEST(Sensors, ObstacleAloneMatchesTheRangeGroupsObstacle) {
   }
   auto w = testing::scripted_world(c, {}, poses);
   std::vector<RobotObservation> full(poses.size()), alone(poses.size());
-  w->observe(kSenseRange, full);
-  w->observe(kSenseObstacle, alone);
+  StepContext context(*w);
+  w->observe(kSenseRange, full, context);
+  w->observe(kSenseObstacle, alone, context);
   int seen = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     EXPECT_EQ(alone[i].obstacle_gap_m, full[i].obstacle_gap_m) << i;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "arena/pheromones.hpp"
 #include "arena/world.hpp"
@@ -18,8 +19,9 @@ TEST(World, PickupDeliveryAndFitness) {
   const WorldConfig c;
   // A seed 1 m east of the nest; the robot drives west from just beyond it.
   auto w = scripted_world(c, {{1.0, 0.0}}, {RobotPose::at({1.05, 0.0}, kPi)});
+  StepContext context(*w);
   std::vector<RobotCommand> west{{0.16, 0.16, LayPheromone::no, {}}};
-  w->step(west);  // within 0.09 m: picked up during the first tick
+  w->step(west, context);  // within 0.09 m: picked up during the first tick
   EXPECT_EQ(w->pickups(), 1);
   EXPECT_EQ(w->carried_seed(0), 0);
   EXPECT_EQ(w->seed_state(0), SeedState::carried);
@@ -27,7 +29,7 @@ TEST(World, PickupDeliveryAndFitness) {
   EXPECT_FALSE(w->all_delivered());
   int ticks = 1;
   while (w->deliveries() == 0 && ticks < 16 * 20) {
-    w->step(west);
+    w->step(west, context);
     ++ticks;
     ASSERT_TRUE(w->conservation_holds());
   }
@@ -44,11 +46,12 @@ TEST(World, PicksTheNearestSeedAndAtMostOne) {
   const WorldConfig c;
   auto w =
       scripted_world(c, {{2.0, 2.0}, {2.04, 2.0}, {2.08, 2.0}}, {RobotPose::at({2.05, 2.0}, 0)});
+  StepContext context(*w);
   std::vector<RobotCommand> stop{kStop};
-  w->step(stop);
+  w->step(stop, context);
   EXPECT_EQ(w->carried_seed(0), 1);
   EXPECT_EQ(w->pickups(), 1);
-  w->step(stop);
+  w->step(stop, context);
   EXPECT_EQ(w->pickups(), 1);
 }
 
@@ -73,8 +76,9 @@ TEST(World, AnySeedWithinAgreesWithTheCount) {
 TEST(World, SeedJustOutOfReachIsNotPickedUp) {
   const WorldConfig c;
   auto w = scripted_world(c, {{2.0, 2.0}}, {RobotPose::at({2.0901, 2.0}, 0)});
+  StepContext context(*w);
   std::vector<RobotCommand> stop{kStop};
-  w->step(stop);
+  w->step(stop, context);
   EXPECT_EQ(w->pickups(), 0);
 }
 
@@ -86,22 +90,35 @@ TEST(World, ConservationHoldsThroughAWholeTrial) {
   s.robots = 10;
   s.trial_seed = 42;
   World w(s);
+  StepContext context(w);
   Rng rng(1);
   std::vector<RobotCommand> cmd(10);
   for (int t = 0; t < 16 * 300; ++t) {
     for (auto& k : cmd)
       k = {rng.uniform(-0.16, 0.16), rng.uniform(-0.16, 0.16), LayPheromone::no, {}};
-    w.step(cmd);
+    w.step(cmd, context);
     ASSERT_TRUE(w.conservation_holds());
   }
   EXPECT_EQ(w.seed_count(), 256);
 }
 
+// A context's seed-free zones hold for its own world only: another world's is refused.
+TEST(World, RefusesAnotherWorldsStepContext) {
+  const WorldConfig c;
+  auto w = scripted_world(c, {}, {RobotPose::at({1, 1}, 0)});
+  auto v = scripted_world(c, {}, {RobotPose::at({1, 1}, 0)});
+  StepContext v_context(*v);
+  std::vector<RobotObservation> obs(1);
+  EXPECT_THROW(w->observe(kSenseAll, obs, v_context), std::logic_error);
+  EXPECT_THROW(w->step(std::vector{kStop}, v_context), std::logic_error);
+}
+
 TEST(World, NonFiniteWheelSpeedsStopTheRobot) {
   const WorldConfig c;
   auto w = scripted_world(c, {}, {RobotPose::at({0.5, 0.5}, 0)});
+  StepContext context(*w);
   std::vector<RobotCommand> bad{{NAN, INFINITY, LayPheromone::at_point, {NAN, 0}}};
-  w->step(bad);
+  w->step(bad, context);
   EXPECT_EQ(w->poses()[0].position, (Vec2{0.5, 0.5}));
   EXPECT_EQ(w->pheromones().size(), 0u);
 }
@@ -109,13 +126,14 @@ TEST(World, NonFiniteWheelSpeedsStopTheRobot) {
 TEST(Pheromones, LayingHereRespectsTheClearance) {
   const WorldConfig c;
   auto w = scripted_world(c, {}, {RobotPose::at({1, 1}, 0)});
+  StepContext context(*w);
   std::vector<RobotCommand> lay{{0.16, 0.16, LayPheromone::here, {}}};
-  for (int t = 0; t < 10; ++t) w->step(lay);  // 0.1 m of driving
+  for (int t = 0; t < 10; ++t) w->step(lay, context);  // 0.1 m of driving
   // Laid at x = 1.00 and 1.06: at 1.05 the first marker is still within 0.05 m.
   EXPECT_EQ(w->pheromones().size(), 2u);
   std::vector<RobotCommand> at{{0, 0, LayPheromone::at_point, {3, 3}}};
-  w->step(at);
-  w->step(at);  // at_point ignores the clearance (CPFA marks remembered sites)
+  w->step(at, context);
+  w->step(at, context);  // at_point ignores the clearance (CPFA marks remembered sites)
   EXPECT_EQ(w->pheromones().size(), 4u);
 }
 
@@ -125,15 +143,16 @@ TEST(Pheromones, LayingHereRespectsTheClearance) {
 TEST(Pheromones, LayingHereReinforcesMarkersWithinTheRefreshRadius) {
   const WorldConfig c;
   auto w = scripted_world(c, {}, {RobotPose::at({1, 1}, 0)});
+  StepContext context(*w);
   const std::vector<RobotCommand> stop{kStop};
   const std::vector<RobotCommand> at{{0, 0, LayPheromone::at_point, {1.08, 1}}};
   const std::vector<RobotCommand> far{{0, 0, LayPheromone::at_point, {1.2, 1}}};
   const std::vector<RobotCommand> here{{0, 0, LayPheromone::here, {}}};
-  w->step(at);   // 0.08 m from the robot: refreshed
-  w->step(far);  // 0.2 m away: not
+  w->step(at, context);   // 0.08 m from the robot: refreshed
+  w->step(far, context);  // 0.2 m away: not
   const int64_t life = w->pheromones().lifetime_ticks();
-  for (int64_t t = 0; t < life - 10; ++t) w->step(stop);
-  w->step(here);  // refreshes the marker 0.08 m away; none within 0.05 m: lays one too
+  for (int64_t t = 0; t < life - 10; ++t) w->step(stop, context);
+  w->step(here, context);  // refreshes the marker 0.08 m away; none within 0.05 m: lays one too
   const auto& f = w->pheromones();
   auto weight_at = [&](Vec2 p) {
     double best = 0;
@@ -144,7 +163,7 @@ TEST(Pheromones, LayingHereReinforcesMarkersWithinTheRefreshRadius) {
   };
   EXPECT_NEAR(weight_at({1.08, 1}), std::exp(-c.pheromone_decay_per_s / 16), 1e-12);  // a tick on
   EXPECT_LT(weight_at({1.2, 1}), 0.01);
-  for (int t = 0; t < 20; ++t) w->step(stop);
+  for (int t = 0; t < 20; ++t) w->step(stop, context);
   // The far one expired at its lifetime; the refreshed one lives on, found by look-ups.
   EXPECT_EQ(weight_at({1.2, 1}), 0.0);
   EXPECT_GT(weight_at({1.08, 1}), 0.9);
@@ -154,10 +173,11 @@ TEST(Pheromones, LayingHereReinforcesMarkersWithinTheRefreshRadius) {
   WorldConfig off;
   off.pheromone_reinforcement = false;
   auto v = scripted_world(off, {}, {RobotPose::at({1, 1}, 0)});
-  v->step(at);
-  for (int64_t t = 0; t < life - 10; ++t) v->step(stop);
-  v->step(here);
-  for (int t = 0; t < 20; ++t) v->step(stop);
+  StepContext v_context(*v);
+  v->step(at, v_context);
+  for (int64_t t = 0; t < life - 10; ++t) v->step(stop, v_context);
+  v->step(here, v_context);
+  for (int t = 0; t < 20; ++t) v->step(stop, v_context);
   EXPECT_FALSE(v->pheromones().any_within({1.08, 1.01}, 0.02));
 }
 
@@ -194,30 +214,34 @@ TEST(Pheromones, ARefreshedMarkerIsRequeuedAtTheEndOfItsQueuedLife) {
 TEST(Pickup, ASeedWithinTheRadiusIsTakenAndOneDrivenOnto) {
   const WorldConfig c;
   auto w = scripted_world(c, {{1.085, 1.0}}, {RobotPose::at({1, 1}, 0)});
-  w->step(std::vector{kStop});
+  StepContext context(*w);
+  w->step(std::vector{kStop}, context);
   EXPECT_EQ(w->pickups(), 1) << "a seed at 0.085 m";
   auto v = scripted_world(c, {{1.305, 1.0}}, {RobotPose::at({1, 1}, 0)});
+  StepContext v_context(*v);
   const std::vector<RobotCommand> east{{0.16, 0.16, LayPheromone::no, {}}};
   int ticks = 0;
   while (v->pickups() == 0 && ticks < 100) {
-    v->step(east);
+    v->step(east, v_context);
     ++ticks;
   }
   EXPECT_EQ(v->pickups(), 1);
   EXPECT_EQ(ticks, 22);  // 0.305 - 0.09 = 0.215 m at 0.01 m a tick: inside on the 22nd
   auto u = scripted_world(c, {{1.095, 1.0}}, {RobotPose::at({1, 1}, 0)});
-  u->step(std::vector{kStop});
+  StepContext u_context(*u);
+  u->step(std::vector{kStop}, u_context);
   EXPECT_EQ(u->pickups(), 0) << "a seed at 0.095 m";
 }
 
 TEST(Pickup, RefusedWhileTheControllerIsNotLooking) {
   const WorldConfig c;
   auto w = scripted_world(c, {{1.05, 1.0}}, {RobotPose::at({1, 1}, 0)});
+  StepContext context(*w);
   RobotCommand blind{};
   blind.looking = false;
-  for (int t = 0; t < 50; ++t) w->step(std::vector{blind});
+  for (int t = 0; t < 50; ++t) w->step(std::vector{blind}, context);
   EXPECT_EQ(w->pickups(), 0);
-  w->step(std::vector{kStop});
+  w->step(std::vector{kStop}, context);
   EXPECT_EQ(w->pickups(), 1);
 }
 
@@ -231,10 +255,11 @@ TEST(Pickup, ASensingPeriodChecksOnlyOnItsTicks) {
   s.poses = &poses;
   s.sensing = {0.13, 8};  // CPFA under rules = originals: 0.13 m, every 8 ticks
   World w(s);
+  StepContext context(w);
   const std::vector<RobotCommand> east{{0.16, 0.16, LayPheromone::no, {}}};
   int ticks = 0;
   while (w.pickups() == 0 && ticks < 100) {
-    w.step(east);
+    w.step(east, context);
     ++ticks;
   }
   // Within 0.13 m after 18 ticks (0.305 - 0.13 = 0.175 m), checked on the step of tick 24.
