@@ -13,7 +13,7 @@ const ParameterSpace kSpace{"levy",
                             "Levy walk",
                             {
                                 {"mu", "exponent of the step-length power law", 1.1, 3.0},
-                                {"step_scale_m", "shortest step (m)", 0.02, 2.0},
+                                {"step_scale_m", "shortest step (m)", 0.02, 5.0},
                             }};
 
 }  // namespace
