@@ -3,12 +3,9 @@
 // the simulation uses lives here, so that a TOML file can change any of them.
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace forage {
-
-class TomlReader;
 
 // `count` square clusters of side x side seeds (side 1 = single seeds).
 struct ClusterGroup {
@@ -68,7 +65,7 @@ struct WorldConfig {
   int placement_attempts = 10000;  // per cluster, before the layout is declared impossible
   // Sensors.
   double range_reach_m = 0.10;
-  double pheromone_sense_radius_m = 0.09;  // NeatFA input 15 (the original's sensing radius)
+  double pheromone_sense_radius_m = 0.09;   // NeatFA input 15 (the original's sensing radius)
   double pheromone_lay_clearance_m = 0.05;  // NeatFA lays only if none within R
   // A robot laying "here" refreshes every marker within this radius to weight 1 (the original
   // NeatFA code; CPFA's markers, laid at a remembered point, are never reinforced).
@@ -88,7 +85,8 @@ struct WorldConfig {
   double box2d_friction = 0.7;
   // Rolling resistance (Box2D linear and angular damping, per second). Two equal motors pushing
   // against each other leave any common velocity a solution; with it the pair settles at rest
-  // (a stall) instead of drifting. At full speed it costs a robot 10 x 1.6 x 0.16 = 2.6 N of its 15.
+  // (a stall) instead of drifting. At full speed it costs a robot 10 x 1.6 x 0.16 = 2.6 N of
+  // its 15.
   double box2d_damping_per_s = 10.0;
 
   std::vector<Distribution> distributions = standard_distributions();
@@ -102,14 +100,8 @@ struct WorldConfig {
   std::vector<std::string> distribution_names() const;
 };
 
-// Reads the keys of a [world] table over the defaults in `config`, validating each, and checks
-// the result for consistency (a nest larger than the arena, say).
-void read_world_config(TomlReader& table, WorldConfig& config);
-// Loads a world configuration file: a [world] table (every key optional) and nothing else.
-WorldConfig load_world_config(const std::string& path);
+// A UserError, naming `source`, if the settings contradict each other (a nest larger than the
+// arena, say).
 void validate_world_config(const WorldConfig& config, const std::string& source);
-// A UserError naming `key` of `table` unless every name is one of config's distributions.
-void check_distribution_names(const TomlReader& table, std::string_view key,
-                              const std::vector<std::string>& names, const WorldConfig& config);
 
 }  // namespace forage

@@ -3,7 +3,8 @@
 add_library(forage_experiments runner/experiment_spec.cpp runner/experiment_inputs.cpp
   runner/experiment_runner.cpp)
 target_include_directories(forage_experiments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(forage_experiments PUBLIC forage_algorithms forage_common nlohmann_json::nlohmann_json)
+target_link_libraries(forage_experiments PUBLIC forage_algorithms forage_arena_io forage_common
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(forage_experiments PRIVATE FORAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

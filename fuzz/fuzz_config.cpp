@@ -2,9 +2,10 @@
 // configs, NeatFA evolution configs and experiment definitions. One input reaches them all, so
 // a corpus of any of these files exercises the others' error paths too.
 #include "algorithms/cpfa/parameters.hpp"
-#include "algorithms/training/tuning/tuning_config.hpp"
 #include "algorithms/neatfa/neatfa_evolution.hpp"
+#include "algorithms/training/tuning/tuning_config.hpp"
 #include "arena/config.hpp"
+#include "arena/io/world_config.hpp"
 #include "common/toml_reader.hpp"
 #include "experiments/runner/experiment_spec.hpp"
 #include "fuzz/fuzz_target.hpp"

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string>
 
-#include "arena/trace.hpp"
+#include "arena/io/trace.hpp"
 #include "fuzz/fuzz_target.hpp"
 
 using namespace forage;

@@ -6,7 +6,7 @@
 Each DIR is an output folder of `forage experiment` or `forage compare` (it holds
 summary.csv). Every figure that the given results allow is drawn, as PNG and SVG:
   figure6   percent of seeds collected against swarm size, semi-clustered
-            (CPFA, DDSA, NeatFA evolved per size, the general NeatFA controller)
+            (CPFA, DDSA, Levy, NeatFA evolved per size, the general NeatFA controller)
   figure7   NeatFA controllers evaluated on each distribution at swarm size 6
   figure8   the general NeatFA controller across swarm sizes, each distribution
   ablation  NeatFA with and without pheromone laying
@@ -28,8 +28,12 @@ except ImportError:  # pragma: no cover - bootstrap installs python3-matplotlib
 
 DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
 COLOURS = {"CPFA": "#7f7f7f", "DDSA": "#ff7f0e", "NeatFA": "#1f77b4",
-           "NeatFA (general)": "#2ca02c", "random": "#1f77b4",
+           "NeatFA (general)": "#2ca02c", "Levy": "#9467bd", "random": "#1f77b4",
            "semi-clustered": "#ff7f0e", "clustered": "#7f7f7f"}
+
+
+# How an algorithm's registry name appears in legends; any other name appears as it is.
+DISPLAY_NAMES = {"cpfa": "CPFA", "ddsa": "DDSA", "levy": "Levy"}
 
 
 def read_rows(dirs):
@@ -52,7 +56,7 @@ def is_general(r):
 def series_of(r):
     if r["algorithm"] == "neatfa":
         return "NeatFA (general)" if is_general(r) else "NeatFA"
-    return r["algorithm"].upper()
+    return DISPLAY_NAMES.get(r["algorithm"], r["algorithm"])
 
 
 def from_one_experiment(points):
@@ -98,7 +102,7 @@ def figure6(rows, out):
     if not series:
         return
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for name in ["CPFA", "DDSA", "NeatFA", "NeatFA (general)"] + sorted(series):
+    for name in ["CPFA", "DDSA", "NeatFA", "NeatFA (general)", "Levy"] + sorted(series):
         if name not in series:
             continue
         size_curve(ax, series.pop(name), name, COLOURS.get(name))

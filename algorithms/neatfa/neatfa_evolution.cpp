@@ -11,6 +11,7 @@
 #include "algorithms/neatfa/neat/evolution.hpp"
 #include "algorithms/neatfa/neat/genome_io.hpp"
 #include "algorithms/training/trials_job.hpp"
+#include "arena/io/world_config.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
@@ -147,7 +148,8 @@ std::vector<double> read_timing(const fs::path& path, std::size_t generations) {
   while (std::getline(in, line)) {
     std::size_t g = 0;
     double seconds = 0;
-    if (std::sscanf(line.c_str(), "%zu,%lf", &g, &seconds) == 2 && g < generations) wall[g] = seconds;
+    if (std::sscanf(line.c_str(), "%zu,%lf", &g, &seconds) == 2 && g < generations)
+      wall[g] = seconds;
   }
   return wall;
 }
@@ -192,24 +194,28 @@ std::pair<neat::Evolution, RunState> load_run(const fs::path& out, const NeatfaE
   return {std::move(evo), std::move(r)};
 }
 
-void write_final_evaluation(const fs::path& out, const NeatfaEvolutionConfig& c, const RunState& r) {
+void write_final_evaluation(const fs::path& out, const NeatfaEvolutionConfig& c,
+                            const RunState& r) {
   const auto trials = neatfa_final_trials(c);
   auto algorithm = make_neatfa(r.champion, c.controller, c.world, "champion");
   const BatchSetup setup{&c.world, c.robots, c.physics, 0};
   const auto results = run_trials(*algorithm, setup, trials, 1, static_cast<int>(trials.size()));
-  std::string csv = "trial,seed,distribution,robots,pickups,deliveries,fitness,percent_collected,fitness_percent\n";
+  std::string csv =
+      "trial,seed,distribution,robots,pickups,deliveries,fitness,percent_collected,fitness_"
+      "percent\n";
   for (std::size_t k = 0; k < results.size(); ++k) {
     const auto& t = results[k];
-    csv += fmt::format("{},{},{},{},{},{},{},{:.17g},{:.17g}\n", k, t.seed, trials[k].distribution->name,
-                       t.robots, t.pickups, t.deliveries, t.fitness, t.percent_collected,
-                       t.fitness_percent);
+    csv += fmt::format("{},{},{},{},{},{},{},{:.17g},{:.17g}\n", k, t.seed,
+                       trials[k].distribution->name, t.robots, t.pickups, t.deliveries, t.fitness,
+                       t.percent_collected, t.fitness_percent);
   }
   write_file_atomically(out / "champion-eval.csv", csv);
 }
 
 }  // namespace
 
-NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, const std::string& source) {
+NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text,
+                                                   const std::string& source) {
   NeatfaEvolutionConfig c;
   c.text = text;
   c.source = source;
@@ -242,7 +248,8 @@ NeatfaEvolutionConfig read_neatfa_evolution_config(const std::string& text, cons
   TomlReader n = root.table("neat");
   c.neat = neat::read_config(n);
   if (c.neat.inputs != kNeatInputCount || c.neat.outputs != 3) {
-    fail("{}: neat: NeatFA networks have {} inputs and 3 outputs", source, static_cast<int>(kNeatInputCount));
+    fail("{}: neat: NeatFA networks have {} inputs and 3 outputs", source,
+         static_cast<int>(kNeatInputCount));
   }
   root.finish();
   return c;
@@ -275,15 +282,16 @@ RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const fs::path& 
                                 EvaluationBackend& backend, bool resume) {
   const bool has_run = fs::exists(out / "checkpoint.json");
   if (has_run && !resume) {
-    fail("{}: holds a run already (pass --resume to continue it, or choose another --out)", out.string());
+    fail("{}: holds a run already (pass --resume to continue it, or choose another --out)",
+         out.string());
   }
   if (!has_run && resume) fail("{}: no checkpoint.json to resume from", out.string());
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) fail("{}: cannot create the folder: {}", out.string(), ec.message());
 
-  auto [evo, run] = has_run ? load_run(out, c)
-                            : std::pair{neat::Evolution(c.neat, c.seed), RunState{}};
+  auto [evo, run] =
+      has_run ? load_run(out, c) : std::pair{neat::Evolution(c.neat, c.seed), RunState{}};
   if (!has_run) write_file_atomically(out / "config.toml", c.text);
   BackendEvaluator evaluator(backend, c);
   const double wall_before = run.wall_seconds.empty() ? 0.0 : run.wall_seconds.back();
@@ -300,8 +308,8 @@ RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const fs::path& 
       run.champion_generation = st.generation;
     }
     write_outputs(out, c, evo, run);
-    progress.update(st.generation + 1, fmt::format("best {:.1f} mean {:.1f} species {}", st.best_fitness,
-                                                   st.mean_fitness, st.species));
+    progress.update(st.generation + 1, fmt::format("best {:.1f} mean {:.1f} species {}",
+                                                   st.best_fitness, st.mean_fitness, st.species));
     if (stop_requested() && evo.generation() < c.generations - 1) return RunOutcome::interrupted;
   }
   progress.finish(fmt::format("champion {:.1f} (generation {})", run.champion_fitness,

@@ -16,5 +16,5 @@ add_library(forage_algo_training
 )
 # nlopt.hpp wraps the C library inline; the global algorithms used (ESCH, CRS2, ISRES) are in
 # libnlopt itself.
-target_link_libraries(forage_algo_training PUBLIC forage_arena NLopt::nlopt
+target_link_libraries(forage_algo_training PUBLIC forage_arena forage_arena_io NLopt::nlopt
   nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)

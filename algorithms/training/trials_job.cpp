@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "arena/io/world_config.hpp"
 #include "common/toml_reader.hpp"
 
 namespace forage {
@@ -14,9 +15,12 @@ namespace {
 
 // nlohmann writes doubles in their shortest round-trip form, so results cross processes exactly.
 json result_json(const TrialResult& r) {
-  return {{"seed", r.seed},           {"robots", r.robots},
-          {"pickups", r.pickups},     {"deliveries", r.deliveries},
-          {"fitness", r.fitness},     {"percent", r.percent_collected},
+  return {{"seed", r.seed},
+          {"robots", r.robots},
+          {"pickups", r.pickups},
+          {"deliveries", r.deliveries},
+          {"fitness", r.fitness},
+          {"percent", r.percent_collected},
           {"fitness_percent", r.fitness_percent}};
 }
 

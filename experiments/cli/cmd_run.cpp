@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "arena/rules_json.hpp"
+#include "arena/io/rules_json.hpp"
 
-#include "arena/trace.hpp"
+#include "arena/io/trace.hpp"
 #include "common/error.hpp"
 #include "common/limits.hpp"
 #include "common/stats.hpp"
@@ -61,7 +61,8 @@ void run(const RunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   const auto results = o.trace_file.empty() ? run_trials(*sc->algorithm, sc->setup, specs, threads)
                                             : run_traced(o, *sc, specs);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<double> collected, percent, fitness, fitness_percent;
   int64_t ticks = 0;
@@ -116,9 +117,10 @@ void run(const RunOptions& o) {
                 static_cast<unsigned long long>(r.seed), r.pickups, r.deliveries,
                 r.percent_collected, r.fitness, static_cast<long long>(r.ticks));
   }
-  std::printf("percent collected %.2f +/- %.2f (mean +/- sd over %d trials), fitness %.1f, "
-              "fitness percent %.2f, %.2f s\n",
-              pc.mean, pc.stddev, o.trials, fit.mean, fp.mean, wall);
+  std::printf(
+      "percent collected %.2f +/- %.2f (mean +/- sd over %d trials), fitness %.1f, "
+      "fitness percent %.2f, %.2f s\n",
+      pc.mean, pc.stddev, o.trials, fit.mean, fp.mean, wall);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "arena/trace.hpp"
+#include "arena/io/trace.hpp"
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "experiments/cli/commands.hpp"

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "algorithms/registry.hpp"
+#include "arena/io/world_config.hpp"
 #include "common/error.hpp"
 #include "experiments/cli/options.hpp"
 

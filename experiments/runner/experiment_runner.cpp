@@ -14,7 +14,8 @@
 
 #include "algorithms/registry.hpp"
 #include "algorithms/training/trials_job.hpp"
-#include "arena/rules_json.hpp"
+#include "arena/io/rules_json.hpp"
+#include "arena/io/world_config.hpp"
 #include "arena/trial.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -205,8 +206,11 @@ struct Group {
 
 std::vector<std::string> trial_payloads(const ExperimentSpec& spec, const Budget& b,
                                         const Group& g) {
-  TrialsRequest request{g.variant.algorithm, settings_of(g.variant, *g.evaluation), g.robots,
-                        PhysicsKind::kinematic, {}};
+  TrialsRequest request{g.variant.algorithm,
+                        settings_of(g.variant, *g.evaluation),
+                        g.robots,
+                        PhysicsKind::kinematic,
+                        {}};
   std::vector<std::string> payloads;
   for (int k = 0; k < b.eval_trials; ++k) {
     // The same environments for every controller evaluated at this size and distribution; one

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "algorithms/registry.hpp"
+#include "arena/io/world_config.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "common/limits.hpp"
@@ -96,8 +97,10 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
         t.error("train", fmt::format("{} has no trainer (trainable: {})", c.algorithm,
                                      fmt::join(trainable_algorithm_names(), ", ")));
       }
-      if (c.distributions.empty()) t.error("distributions", "an evolved controller trains on at least one");
-      if (c.robots.empty()) t.error("robots", "an evolved controller trains at one swarm size at least");
+      if (c.distributions.empty())
+        t.error("distributions", "an evolved controller trains on at least one");
+      if (c.robots.empty())
+        t.error("robots", "an evolved controller trains at one swarm size at least");
       if (!trainer->trains_on_several_distributions() && !c.per_distribution) {
         t.error("per_distribution",
                 fmt::format("the {} trainer trains on one distribution at a time", c.algorithm));
@@ -108,7 +111,8 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
       t.error("file", fmt::format("{} has no trainer, so no trained file to load", c.algorithm));
     }
     for (const auto& other : s.controllers) {
-      if (other.name == c.name) t.error("name", fmt::format("controller '{}' is defined twice", c.name));
+      if (other.name == c.name)
+        t.error("name", fmt::format("controller '{}' is defined twice", c.name));
     }
     s.controllers.push_back(std::move(c));
   }
@@ -140,7 +144,9 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
   return s;
 }
 
-ExperimentSpec load_experiment(const std::string& path) { return parse_experiment(read_file(path), path); }
+ExperimentSpec load_experiment(const std::string& path) {
+  return parse_experiment(read_file(path), path);
+}
 
 const Budget& budget_of(const ExperimentSpec& spec, const std::string& scale) {
   auto it = spec.scales.find(scale);

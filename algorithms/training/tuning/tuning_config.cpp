@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "arena/io/world_config.hpp"
 #include "common/atomic_file.hpp"
 #include "common/limits.hpp"
 #include "common/toml_reader.hpp"

@@ -1,0 +1,154 @@
+// Crash safety: a training run (NEAT, the GA, NLopt) killed with SIGKILL at arbitrary moments
+// and resumed must end with exactly the outputs of an uninterrupted run, and a killed run never
+// leaves a torn file.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "common/atomic_file.hpp"
+#include "common/rng.hpp"
+#include "tests/test_helpers.hpp"
+
+namespace forage {
+namespace {
+namespace fs = std::filesystem;
+
+const char* kNeatConfig = R"([evolution]
+seed = 5
+generations = 8
+robots = 4
+distributions = ["semi-clustered"]
+trials = 2
+environments = "fixed"
+final_trials = 2
+[neat]
+population_size = 16
+[world]
+duration_s = 60
+)";
+
+// Trials long enough that a run lasts about a second, to be killed in the middle of.
+const char* kGaConfig = R"([tuner]
+kind = "ga"
+seed = 4
+[evaluation]
+robots = 6
+trials = 2
+[ga]
+population = 10
+generations = 8
+[world]
+duration_s = 900
+)";
+
+const char* kNloptConfig = R"([tuner]
+kind = "nlopt"
+seed = 4
+[evaluation]
+robots = 6
+trials = 2
+[nlopt]
+algorithm = "GN_ESCH"
+evaluations = 60
+evaluations_per_row = 6
+[world]
+duration_s = 900
+)";
+
+// Starts `forage evolve ALGORITHM` and returns its pid.
+pid_t start_evolution(const char* algorithm, const fs::path& config, const fs::path& out,
+                      bool resume) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setenv("FORAGE_QUIET", "1", 1);
+    const std::string c = config.string(), o = out.string();
+    ::execl(FORAGE_BINARY, "forage", "evolve", algorithm, "--config", c.c_str(), "--out", o.c_str(),
+            "--threads", "2", resume ? "--resume" : static_cast<char*>(nullptr),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// A tuned file records the command that made it, --out folder included.
+std::string without_command_line(const std::string& text) {
+  const std::size_t at = text.find("# command: ");
+  return at == std::string::npos ? text : text.substr(0, at) + text.substr(text.find('\n', at));
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+void expect_kills_change_nothing(const char* algorithm, const char* config_text,
+                                 std::initializer_list<const char*> files) {
+  const fs::path root =
+      fs::path(::testing::TempDir()) /
+      (std::string("crash-") + algorithm + std::to_string(std::hash<std::string>{}(config_text)));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path config = root / "config.toml";
+  std::ofstream(config) << config_text;
+  const fs::path whole = root / "whole";
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(wait_for(start_evolution(algorithm, config, whole, false)), 0);
+  const double run_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  Rng rng(2026);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const fs::path out = root / ("killed" + std::to_string(attempt));
+    // Kill at a random moment of the run, then resume (or restart, if killed before the first
+    // checkpoint) until it finishes, killing again now and then.
+    bool finished = false;
+    for (int round = 0; round < 20 && !finished; ++round) {
+      const bool resume = fs::exists(out / "checkpoint.json");
+      const pid_t pid = start_evolution(algorithm, config, out, resume);
+      if (round < 2) {
+        std::this_thread::sleep_for(
+            std::chrono::duration<double>(rng.uniform(0.05, 0.9) * run_seconds));
+        ::kill(pid, SIGKILL);
+        wait_for(pid);
+        // Whatever the moment, the files on disk are whole: the checkpoint parses.
+        if (fs::exists(out / "checkpoint.json")) {
+          EXPECT_EQ(read_file(out / "checkpoint.json").back(), '}');
+        }
+      } else {
+        finished = wait_for(pid) == 0;
+      }
+    }
+    ASSERT_TRUE(finished) << out;
+    for (const char* f : files) {
+      EXPECT_EQ(without_command_line(read_file(whole / f)),
+                without_command_line(read_file(out / f)))
+          << f << " after kills, attempt " << attempt;
+    }
+  }
+}
+
+TEST(CrashSafety, KilledAndResumedNeatRunsEqualAnUninterruptedRun) {
+  expect_kills_change_nothing(
+      "neatfa", kNeatConfig,
+      {"generations.csv", "champion.json", "checkpoint.json", "champion-eval.csv"});
+}
+
+TEST(CrashSafety, KilledAndResumedGaRunsEqualAnUninterruptedRun) {
+  expect_kills_change_nothing("cpfa", kGaConfig,
+                              {"generations.csv", "best.toml", "checkpoint.json"});
+}
+
+TEST(CrashSafety, KilledAndResumedNloptRunsEqualAnUninterruptedRun) {
+  expect_kills_change_nothing("cpfa", kNloptConfig,
+                              {"generations.csv", "best.toml", "checkpoint.json"});
+}
+
+}  // namespace
+}  // namespace forage

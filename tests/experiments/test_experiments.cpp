@@ -1,0 +1,195 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "common/atomic_file.hpp"
+#include "common/error.hpp"
+#include "common/interrupt.hpp"
+#include "experiments/runner/experiment_runner.hpp"
+#include "tests/test_helpers.hpp"
+
+namespace forage {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kExperiments = std::string(FORAGE_SOURCE_DIR) + "/experiments/";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::path(::testing::TempDir()) / "experiments" / name;
+  fs::remove_all(d);
+  return d;
+}
+
+ExperimentOutcome run(const std::string& file, const fs::path& out, bool resume = false) {
+  ExperimentOptions o;
+  o.scale = "smoke";
+  o.out = out;
+  o.resume = resume;
+  auto backend = make_thread_backend(2);
+  return run_experiment(load_experiment(kExperiments + file), o, *backend);
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(read_file(p));
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Runs experiments 1, 2 (which reads 1's controllers) and 3 once for the whole suite.
+class Experiments : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // One folder per process: ctest runs this suite's tests as parallel processes.
+    root_ = new fs::path(scratch("smoke-" + std::to_string(::getpid())));
+    for (const char* name : {"experiment1", "experiment2", "experiment3"}) {
+      ASSERT_EQ(run(std::string(name) + ".toml", *root_ / name), ExperimentOutcome::finished);
+    }
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete root_;
+  }
+  static fs::path* root_;
+};
+fs::path* Experiments::root_ = nullptr;
+
+TEST_F(Experiments, WriteWellFormedTidyCsvs) {
+  // experiment 1: 9 sizes x (neatfa, cpfa and levy at their training size, ddsa) x 2 trials.
+  const std::map<std::string, std::size_t> expected_rows{
+      {"experiment1", 9 * 4 * 2},
+      // 3 controllers x 3 distributions, with and without pheromones; experiment 1's 9
+      // controllers with and without.
+      {"experiment2", (9 + 9 + 9 + 9) * 2},
+      {"experiment3", 27 * 2}};
+  for (const auto& [name, rows] : expected_rows) {
+    const auto trials = read_csv(*root_ / name / "trials.csv");
+    ASSERT_EQ(trials.size(), rows + 1) << name;
+    EXPECT_EQ(trials[0][0], "experiment");
+    for (const auto& row : trials) ASSERT_EQ(row.size(), 14u) << name;
+    for (std::size_t i = 1; i < trials.size(); ++i) {
+      const double percent = std::stod(trials[i][11]);
+      EXPECT_GE(percent, 0.0);
+      EXPECT_LE(percent, 100.0);
+    }
+    const auto summary = read_csv(*root_ / name / "summary.csv");
+    EXPECT_GT(summary.size(), 1u);
+    // Each summary row is one group's trials: none mixes two controllers of the same name.
+    for (std::size_t i = 1; i < summary.size(); ++i)
+      EXPECT_EQ(summary[i][8], "2") << name << " row " << i;
+    const auto manifest = nlohmann::json::parse(read_file(*root_ / name / "manifest.json"));
+    EXPECT_TRUE(manifest["finished"].get<bool>());
+    EXPECT_EQ(manifest["scale"], "smoke");
+    EXPECT_TRUE(manifest.contains("git_commit"));
+  }
+}
+
+TEST_F(Experiments, BaselinesShareTheEnvironments) {
+  // At a given size, every controller of experiment 1 met the same trial seeds.
+  std::map<std::string, std::set<std::string>> seeds_by_controller;
+  for (const auto& row : read_csv(*root_ / "experiment1" / "trials.csv")) {
+    if (row[7] == "6") seeds_by_controller[row[2]].insert(row[9]);
+  }
+  ASSERT_EQ(seeds_by_controller.size(), 4u);
+  EXPECT_EQ(seeds_by_controller["neatfa"], seeds_by_controller["ddsa"]);
+  EXPECT_EQ(seeds_by_controller["cpfa"], seeds_by_controller["ddsa"]);
+  EXPECT_EQ(seeds_by_controller["levy"], seeds_by_controller["ddsa"]);
+}
+
+TEST_F(Experiments, RefuseToOverwriteAFinishedRun) {
+  EXPECT_THROW(run("experiment3.toml", *root_ / "experiment3"), UserError);
+}
+
+TEST_F(Experiments, PlotScriptDrawsTheFigures) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0) {
+    GTEST_SKIP() << "python3-matplotlib is not installed (scripts/bootstrap installs it)";
+  }
+  const fs::path figures = *root_ / "figures";
+  const auto r = testing::run_forage(
+      "plot " + (*root_ / "experiment1").string() + " " + (*root_ / "experiment2").string() + " " +
+      (*root_ / "experiment3").string() + " --out " + figures.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f :
+       {"figure6.png", "figure6.svg", "figure7.png", "figure8.png", "ablation.png"}) {
+    EXPECT_TRUE(fs::exists(figures / f)) << f;
+  }
+}
+
+TEST(ExperimentResume, InterruptedRunResumesToTheSameCsvs) {
+  const fs::path whole = scratch("whole"), parts = scratch("parts");
+  ASSERT_EQ(run("experiment3.toml", whole), ExperimentOutcome::finished);
+  request_stop();  // interrupts the evolution after its first generation
+  EXPECT_EQ(run("experiment3.toml", parts), ExperimentOutcome::interrupted);
+  clear_stop_request();
+  EXPECT_THROW(run("experiment3.toml", parts), UserError);  // unfinished: needs --resume
+  ASSERT_EQ(run("experiment3.toml", parts, true), ExperimentOutcome::finished);
+  EXPECT_EQ(read_file(whole / "trials.csv"), read_file(parts / "trials.csv"));
+  EXPECT_EQ(read_file(whole / "summary.csv"), read_file(parts / "summary.csv"));
+}
+
+TEST(ExperimentFiles, BadDefinitionsAreClearErrors) {
+  auto expect_error = [](const std::string& text, const std::string& fragment) {
+    try {
+      parse_experiment(text, "bad.toml");
+      FAIL() << text;
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  const std::string head = "[experiment]\nname = \"x\"\n[scales.s]\neval_trials = 1\n";
+  expect_error("[experiment]\n", "experiment.name");
+  expect_error(head + "[[controller]]\nname = \"a\"\nalgorithm = \"alpha\"\n",
+               "unknown value 'alpha'");
+  expect_error(head + "[[controller]]\nname = \"a\"\nalgorithm = \"ddsa\"\ntrain = \"evolve\"\n",
+               "ddsa has no trainer");
+  expect_error(
+      head +
+          "[[evaluation]]\ncontrollers = [\"ghost\"]\ndistributions = [\"random\"]\nrobots = [2]\n",
+      "no controller named 'ghost'");
+  expect_error(head + "[scales.t]\neval_trials = 0\n", "scales.t.eval_trials");
+  const auto r = testing::run_forage("experiment " + kExperiments +
+                                     "experiment1.toml --scale huge --out /tmp/never");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("no scale 'huge'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists("/tmp/never"));
+}
+
+TEST(ExperimentFiles, AControllerEvaluatedTwiceUnderOneLabelIsAClearError) {
+  // Both groups would write one file and one summary row (as experiment 1's and experiment 2's
+  // controllers of the same name once did): refused before anything is written.
+  const std::string evaluation =
+      "[[evaluation]]\nlabel = \"main\"\ncontrollers = [\"ddsa\"]\ndistributions = [\"random\"]\n"
+      "robots = [2]\n";
+  const auto spec = parse_experiment(
+      "[experiment]\nname = \"x\"\n[scales.smoke]\neval_trials = 1\n"
+      "[[controller]]\nname = \"ddsa\"\nalgorithm = \"ddsa\"\n" +
+          evaluation + evaluation,
+      "clash.toml");
+  const fs::path out = scratch("clash");
+  ExperimentOptions o;
+  o.scale = "smoke";
+  o.out = out;
+  auto backend = make_thread_backend(1);
+  try {
+    run_experiment(spec, o, *backend);
+    FAIL() << "ran";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("a second time"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace forage
