@@ -17,6 +17,7 @@ struct LevyModel {
   LevyParams params;
   double longest_step_m = 0.0;  // the arena's diagonal: no step needs to be longer
   NavigationParams navigation;
+  ReturnTo return_to = ReturnTo::centre;
 };
 
 class LevyBrain {
@@ -27,13 +28,15 @@ class LevyBrain {
         rng_(derive_seed(t.trial_seed, {kTagController, static_cast<uint64_t>(robot)})) {}
 
   RobotCommand step(const RobotObservation& o, const World&) {
-    if (o.holding != homing_ || nav_.arrived()) {
-      homing_ = o.holding;
-      if (homing_) {
-        nav_.go_to(kNestCentre, o);
-      } else {
-        nav_.go_to(o.position + step_length() * unit(rng_.uniform(0.0, 2 * kPi)), o);
-      }
+    if (homing_) {
+      // The seed is delivered on entering the nest; the robot drives on to the centre, as CPFA
+      // and DDSA do, unless it turns at the rim (return_to = rim).
+      if (!o.holding && (m_->return_to == ReturnTo::rim || nav_.arrived())) start_step(o);
+    } else if (o.holding) {
+      homing_ = true;
+      nav_.go_to(kNestCentre, o);
+    } else if (nav_.arrived()) {
+      start_step(o);
     }
     RobotCommand c = nav_.step(o);
     c.looking = !homing_;  // a robot carrying a seed home does not look for another
@@ -43,6 +46,11 @@ class LevyBrain {
   std::string_view state_name() const { return homing_ ? "returning" : "searching"; }
 
  private:
+  void start_step(const RobotObservation& o) {
+    homing_ = false;
+    nav_.go_to(o.position + step_length() * unit(rng_.uniform(0.0, 2 * kPi)), o);
+  }
+
   double step_length() {
     return levy_step_length(m_->params, 1.0 - rng_.uniform(), m_->longest_step_m);
   }
@@ -74,6 +82,7 @@ std::shared_ptr<const Algorithm> make_levy(Settings& s, const WorldConfig& world
   m.longest_step_m = 2 * std::sqrt(2.0) * world.arena_half_m;
   m.navigation = navigation_params_for(world);
   take_navigation_settings(s, m.navigation);
+  m.return_to = take_return_to(s);
   return std::make_shared<Levy>(m);
 }
 

@@ -7,9 +7,11 @@
 
 #include "algorithms/levy/levy_params.hpp"
 #include "algorithms/registry.hpp"
+#include "arena/step_context.hpp"
 #include "arena/trial.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
+#include "tests/test_helpers.hpp"
 
 namespace forage {
 namespace {
@@ -84,6 +86,41 @@ TEST(Levy, AnUnknownSettingIsAnError) {
   Settings s;
   s.set("exponent", "2");
   EXPECT_THROW(make_algorithm("levy", s, world), UserError);
+}
+
+// How close to the nest centre one robot comes while taking home the seed it starts on, before
+// it walks out again (it is found by then).
+double closest_approach_to_centre(const std::string& return_to) {
+  WorldConfig world;
+  Settings settings;
+  settings.set("return_to", return_to);
+  const auto levy = make_algorithm("levy", settings, world);
+  auto w = testing::scripted_world(world, {{1.0, 0.0}}, {RobotPose::at({1.0, 0.0}, kPi)});
+  StepContext context(*w);
+  auto controller = levy->make_controller();
+  const TrialContext trial{3, 1, w.get()};
+  controller->begin({&trial, 1});
+  const World* worlds[] = {w.get()};
+  const uint8_t active[] = {1};
+  double closest = 1e9;
+  for (int tick = 0; tick < 16 * 60; ++tick) {
+    RobotObservation o;
+    w->observe(levy->sensors(), {&o, 1}, context);
+    RobotCommand c;
+    controller->act(worlds, active, {&o, 1}, {&c, 1});
+    w->step({&c, 1}, context);
+    if (w->deliveries() == 1) closest = std::min(closest, w->poses()[0].position.norm());
+  }
+  EXPECT_EQ(w->deliveries(), 1) << return_to;
+  return closest;
+}
+
+// Like CPFA and DDSA, a robot that delivers drives on to the nest centre (SPEC 1) before its
+// next step; return_to = rim turns it at the nest's edge.
+TEST(Levy, DrivesOnToTheNestCentreAfterTheDrop) {
+  WorldConfig world;
+  EXPECT_LT(closest_approach_to_centre("centre"), 0.06);
+  EXPECT_GT(closest_approach_to_centre("rim"), world.nest_radius_m - 0.05);
 }
 
 TEST(Levy, ASwarmCollectsSeedsDeterministically) {
