@@ -10,6 +10,7 @@
 #include "algorithms/neatfa/neat/checkpoint.hpp"
 #include "algorithms/neatfa/neat/evolution.hpp"
 #include "algorithms/neatfa/neat/genome_io.hpp"
+#include "algorithms/training/timing_csv.hpp"
 #include "algorithms/training/trials_job.hpp"
 #include "arena/io/world_config.hpp"
 #include "common/atomic_file.hpp"
@@ -117,9 +118,9 @@ void write_outputs(const fs::path& out, const NeatfaEvolutionConfig& c, const ne
   neat::save_genome(r.champion, out / "champion.json");
   write_file_atomically(out / "champion.dot", neat::genome_to_dot(r.champion));
   write_file_atomically(out / "generations.csv", generations_csv(r.history));
-  std::string timing = "generation,wall_seconds\n";
+  std::string timing = std::string(kTimingCsvHeader) + "\n";
   for (std::size_t g = 0; g < r.wall_seconds.size(); ++g) {
-    timing += fmt::format("{},{:.3f}\n", g, r.wall_seconds[g]);
+    timing += timing_csv_line(g, r.wall_seconds[g]) + "\n";
   }
   write_file_atomically(out / "timing.csv", timing);
   json history = json::array();
@@ -134,24 +135,6 @@ void write_outputs(const fs::path& out, const NeatfaEvolutionConfig& c, const ne
                 {"champion_generation", r.champion_generation}};
   // Last: a checkpoint never refers to outputs that were not written.
   write_file_atomically(out / "checkpoint.json", ck.dump());
-}
-
-// Wall-clock times are kept out of the checkpoint (which must be reproducible byte for byte);
-// a resumed run continues the times of timing.csv, or counts missing ones as 0.
-std::vector<double> read_timing(const fs::path& path, std::size_t generations) {
-  std::vector<double> wall(generations, 0.0);
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return wall;
-  std::istringstream in(read_file(path));
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::size_t g = 0;
-    double seconds = 0;
-    if (std::sscanf(line.c_str(), "%zu,%lf", &g, &seconds) == 2 && g < generations)
-      wall[g] = seconds;
-  }
-  return wall;
 }
 
 std::pair<neat::Evolution, RunState> load_run(const fs::path& out, const NeatfaEvolutionConfig& c) {
@@ -190,7 +173,7 @@ std::pair<neat::Evolution, RunState> load_run(const fs::path& out, const NeatfaE
   if (static_cast<int>(r.history.size()) != evo.generation() + 1) {
     fail("{}: history does not match generation {}", where, evo.generation());
   }
-  r.wall_seconds = read_timing(out / "timing.csv", r.history.size());
+  r.wall_seconds = read_timing_csv(out / "timing.csv", r.history.size());
   return {std::move(evo), std::move(r)};
 }
 

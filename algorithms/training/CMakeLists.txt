@@ -2,6 +2,7 @@
 # tuners of real-valued parameter sets (the GA of SPEC 3 and NLopt's optimisers).
 add_library(forage_algo_training
   parameter_space.cpp
+  timing_csv.cpp
   trainer.cpp
   trials_job.cpp
   tuning/fitness.cpp

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "algorithms/training/timing_csv.hpp"
 #include "algorithms/training/tuning/tuning_checkpoint.hpp"
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -29,7 +30,6 @@ std::string describe_budget(const TuningConfig& c) {
 }
 
 constexpr const char* kGenerationsHeader = "generation,best,mean,std,evaluations";
-constexpr const char* kTimingHeader = "generation,wall_seconds";
 
 std::string generations_line(const TuningRow& r) {
   return fmt::format("{},{},{:.4f},{:.4f},{}", r.generation, r.best, r.mean, r.stddev,
@@ -37,7 +37,7 @@ std::string generations_line(const TuningRow& r) {
 }
 
 std::string timing_line(const TuningRow& r) {
-  return fmt::format("{},{:.3f}", r.generation, r.wall_seconds);
+  return timing_csv_line(r.generation, r.wall_seconds);
 }
 
 // What determines a run's results, which a resumed run must match: the configuration and the
@@ -46,26 +46,10 @@ std::string run_identity(const TuningConfig& c) {
   return fmt::format("seed {}\n{}", c.seed, c.text);
 }
 
-// The wall times of a resumed run's rows, from its timing.csv (a missing one counts as 0).
-void read_wall_seconds(const fs::path& path, std::vector<TuningRow>& rows) {
-  if (!fs::exists(path)) return;
-  std::istringstream in(read_file(path));
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::size_t g = 0;
-    double seconds = 0;
-    if (std::sscanf(line.c_str(), "%zu,%lf", &g, &seconds) == 2 && g < rows.size()) {
-      rows[g].wall_seconds = seconds;
-    }
-  }
-}
-
 }  // namespace
 
 std::string describe_tuned_set(const ParameterSpace& space, const TuningConfig& c,
-                               const TunedSet& best, long evaluations,
-                               const std::string& command) {
+                               const TunedSet& best, long evaluations, const std::string& command) {
   const EvaluationSettings& e = c.evaluation;
   const int seeds = c.world.distribution(e.distribution).seed_count();
   const double per_trial = best.fitness / e.trials;
@@ -95,9 +79,10 @@ TuningOutput::TuningOutput(fs::path dir, const ParameterSpace& space, const Tuni
       fail("--out {}: no checkpoint.json to resume from", dir_.string());
     }
     resumed_ = load_tuning_checkpoint(dir_ / "checkpoint.json", run_identity(config));
-    read_wall_seconds(dir_ / "timing.csv", resumed_->rows);
+    const auto wall = read_timing_csv(dir_ / "timing.csv", resumed_->rows.size());
+    for (std::size_t g = 0; g < wall.size(); ++g) resumed_->rows[g].wall_seconds = wall[g];
     std::string generations = std::string(kGenerationsHeader) + "\n";
-    std::string timing = std::string(kTimingHeader) + "\n";
+    std::string timing = std::string(kTimingCsvHeader) + "\n";
     for (const TuningRow& r : resumed_->rows) {
       generations += generations_line(r) + "\n";
       timing += timing_line(r) + "\n";
@@ -113,12 +98,14 @@ TuningOutput::TuningOutput(fs::path dir, const ParameterSpace& space, const Tuni
   // A generations.csv with its header alone is a run stopped before its first row: it starts
   // again. Anything more is a run, never overwritten.
   const fs::path generations = dir_ / "generations.csv";
-  const bool started = fs::exists(dir_ / "checkpoint.json") ||
-                       (fs::exists(generations) && read_file(generations) != std::string(kGenerationsHeader) + "\n");
+  const bool started =
+      fs::exists(dir_ / "checkpoint.json") ||
+      (fs::exists(generations) && read_file(generations) != std::string(kGenerationsHeader) + "\n");
   if (started) {
-    fail("--out {}: already holds a tuning run; pass --resume to continue it, or choose another "
-         "folder",
-         dir_.string());
+    fail(
+        "--out {}: already holds a tuning run; pass --resume to continue it, or choose another "
+        "folder",
+        dir_.string());
   }
   fs::remove(generations);
   fs::remove(dir_ / "timing.csv");
@@ -127,14 +114,14 @@ TuningOutput::TuningOutput(fs::path dir, const ParameterSpace& space, const Tuni
                                                           config.seed, config.text));
   // Wall time goes to its own file: everything else is byte-identical for any backend.
   append_line_durably(dir_ / "generations.csv", kGenerationsHeader);
-  append_line_durably(dir_ / "timing.csv", kTimingHeader);
+  append_line_durably(dir_ / "timing.csv", kTimingCsvHeader);
 }
 
 void TuningOutput::write_best(const TuningProgress& p) const {
-  write_file_atomically(
-      dir_ / "best.toml",
-      format_parameter_file(*space_, p.best.genes,
-                            describe_tuned_set(*space_, *config_, p.best, p.evaluations, command_)));
+  write_file_atomically(dir_ / "best.toml",
+                        format_parameter_file(*space_, p.best.genes,
+                                              describe_tuned_set(*space_, *config_, p.best,
+                                                                 p.evaluations, command_)));
 }
 
 void TuningOutput::on_row(const TuningProgress& p) {
