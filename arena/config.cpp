@@ -50,6 +50,11 @@ const char* start_layout_name(StartLayout layout) {
   return layout == StartLayout::square ? "square" : "grid";
 }
 
+bool ErrorModels::any() const {
+  return position_noise_m > 0 || odometry_drift > 0 || detection_miss > 0 || wheel_noise > 0 ||
+         sensor_noise > 0 || failure_mean_s > 0;
+}
+
 void validate_world_config(const WorldConfig& c, const std::string& source) {
   auto bad = [&](std::string_view what) { fail("{}: world: {}", source, what); };
   if (c.nest_radius_m >= c.arena_half_m) bad("nest_radius_m must be smaller than arena_half_m");

@@ -36,6 +36,29 @@ const char* contact_rule_name(ContactRule rule);
 const char* pickup_rules_name(PickupRules rules);
 const char* start_layout_name(StartLayout layout);
 
+// Error models (docs/arena.md, "Errors"): what real robots get wrong. Every one is off (0) by
+// default, and off it draws nothing, so results without errors are those of the error-free
+// arena bit for bit.
+struct ErrorModels {
+  // Localisation (what CPFA, DDSA and Levy read as their position; the world keeps the truth):
+  // a Gaussian offset of this standard deviation per axis, redrawn at every reading, ...
+  double position_noise_m = 0.0;
+  // ... and an odometry drift: the estimate's error walks by N(0, drift^2 x d) per axis over
+  // each distance d driven (m per square root of m), and is reset in the nest (the light).
+  double odometry_drift = 0.0;
+  // Detection: a seed within reach is missed with this probability at each check.
+  double detection_miss = 0.0;
+  // Actuators: each wheel's speed is multiplied by (1 + N(0, s^2)) every tick (then clamped).
+  double wheel_noise = 0.0;
+  // NeatFA's light and range inputs get N(0, s^2) added, clipped to [0, 1].
+  double sensor_noise = 0.0;
+  // Robot failure: each robot stops for good at a time drawn from an exponential distribution
+  // of this mean (s; 0: never), where it stands, dropping any seed it holds.
+  double failure_mean_s = 0.0;
+
+  bool any() const;
+};
+
 struct WorldConfig {
   // Rule sets (SPEC 1), each one setting away from the first SPEC's behaviour.
   PickupRules rules = PickupRules::equal;
@@ -88,6 +111,8 @@ struct WorldConfig {
   // (a stall) instead of drifting. At full speed it costs a robot 10 x 1.6 x 0.16 = 2.6 N of
   // its 15.
   double box2d_damping_per_s = 10.0;
+
+  ErrorModels errors;
 
   std::vector<Distribution> distributions = standard_distributions();
 

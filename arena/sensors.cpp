@@ -5,6 +5,7 @@
 #include <iterator>
 #include <limits>
 
+#include "arena/errors.hpp"
 #include "arena/world.hpp"
 
 namespace forage {
@@ -37,6 +38,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out, StepConte
   check_context(context);
   const WorldConfig& c = *config_;
   const std::size_t n = poses_.size();
+  const bool localisation_error = c.errors.position_noise_m > 0 || c.errors.odometry_drift > 0;
   if (sensors & kSenseLight) {
     // Reading = exp(-2d/3) * max(0, 1 - 2 delta / pi), d the 3D distance to the light above
     // the nest and delta the angle between the eye's axis and the bearing to the nest. In passes
@@ -59,7 +61,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out, StepConte
   for (std::size_t i = 0; i < n; ++i) {
     RobotObservation& o = out[i];
     const RobotPose& pose = poses_[i];
-    o.position = pose.position;
+    o.position = localisation_error ? believed_position(static_cast<int>(i)) : pose.position;
     o.heading_rad = pose.heading_rad;
     o.facing = pose.facing;
     o.holding = carrying_[i] >= 0;
@@ -83,6 +85,7 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out, StepConte
         sense_range<false>(static_cast<int>(i), o);
       }
     }
+    if (c.errors.sensor_noise > 0) add_sensor_noise(sensors, static_cast<int>(i), o);
     if (sensors & kSenseProximity) sense_proximity(static_cast<int>(i), o);
     if (sensors & kSenseCompass) {
       const double s = pose.facing.y, co = pose.facing.x;
@@ -101,6 +104,19 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out, StepConte
           pose.position, c.pheromone_sense_radius_m, &context.sense_hint_[i]));
     }
   }
+}
+
+// Sensor noise on the light and range inputs asked for (the readings NeatFA's network sees).
+void World::add_sensor_noise(unsigned sensors, int robot, RobotObservation& o) const {
+  Rng rng = error_stream(trial_seed_, ErrorKind::sensors, robot, tick_);
+  const double s = config_->errors.sensor_noise;
+  auto add = [&](int first) {
+    for (int k = first; k < first + 4; ++k) {
+      o.inputs[k] = static_cast<float>(std::clamp(o.inputs[k] + rng.normal(0.0, s), 0.0, 1.0));
+    }
+  };
+  if (sensors & kSenseLight) add(kInLightFront);
+  if (sensors & kSenseRange) add(kInRangeFront);
 }
 
 // Range detectors: four 90-degree sectors seeing robots and walls up to range_reach_m beyond

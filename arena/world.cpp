@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "arena/errors.hpp"
 #include "arena/seed_layout.hpp"
 #include "common/error.hpp"
 
@@ -67,6 +68,7 @@ World::World(const WorldSetup& s)
     : config_(s.config),
       distribution_(s.distribution),
       sensing_(s.sensing),
+      trial_seed_(s.trial_seed),
       pheromones_(s.config->arena_half_m, s.pheromone_decay_per_s, s.config->pheromone_min_weight,
                   s.config->ticks_per_second),
       // Cells twice the widest query (range sensing, or contacts one step apart), so that a
@@ -100,6 +102,12 @@ World::World(const WorldSetup& s)
   picked_up_.assign(n, 0);
   delivered_.assign(n, 0);
   wheels_.resize(n);
+  failure_tick_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    failure_tick_[i] = forage::failure_tick(config_->errors, trial_seed_, static_cast<int>(i),
+                                            config_->ticks_per_second);
+  }
+  odometry_error_.assign(n, Vec2{0.0, 0.0});
   physics_ = make_physics_engine(s.physics, *config_, poses_);
   index_robots();
 }
@@ -120,6 +128,7 @@ void World::check_context(const StepContext& context) const {
 
 void World::step(std::span<const RobotCommand> commands, StepContext& context) {
   check_context(context);
+  const ErrorModels& errors = config_->errors;
   const double vmax = config_->max_wheel_speed_mps;
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     const RobotCommand& c = commands[i];
@@ -127,10 +136,17 @@ void World::step(std::span<const RobotCommand> commands, StepContext& context) {
     auto clamp = [vmax](double v) { return std::isfinite(v) ? std::clamp(v, -vmax, vmax) : 0.0; };
     wheels_[i] = {clamp(c.left_mps), clamp(c.right_mps)};
   }
+  if (errors.wheel_noise > 0) add_wheel_noise();
+  if (errors.failure_mean_s > 0) stop_failed_robots(context);
   lay_pheromones(commands, context);
   // Pickup is checked on the ticks of the sensing period, counted on the tick the controllers saw.
   const bool pickup_tick = tick_ % sensing_.period_ticks == 0;
+  if (errors.odometry_drift > 0) {
+    odometry_from_.resize(poses_.size());
+    for (std::size_t i = 0; i < poses_.size(); ++i) odometry_from_[i] = poses_[i].position;
+  }
   physics_->step(poses_, wheels_, near_);
+  if (errors.odometry_drift > 0) drift_odometry(tick_);
   index_robots();
   ++tick_;
   pick_up_and_deliver(commands, pickup_tick, context);
@@ -138,6 +154,66 @@ void World::step(std::span<const RobotCommand> commands, StepContext& context) {
 #if !defined(NDEBUG) || defined(FORAGE_CHECK_INVARIANTS)
   if (!conservation_holds()) throw std::logic_error("seed conservation violated");
 #endif
+}
+
+void World::add_wheel_noise() {
+  const double vmax = config_->max_wheel_speed_mps, s = config_->errors.wheel_noise;
+  for (std::size_t i = 0; i < wheels_.size(); ++i) {
+    Rng rng = error_stream(trial_seed_, ErrorKind::wheels, static_cast<int>(i), tick_);
+    const double left = 1.0 + rng.normal(0.0, s);
+    const double right = 1.0 + rng.normal(0.0, s);
+    wheels_[i].left_mps = std::clamp(wheels_[i].left_mps * left, -vmax, vmax);
+    wheels_[i].right_mps = std::clamp(wheels_[i].right_mps * right, -vmax, vmax);
+  }
+}
+
+void World::stop_failed_robots(StepContext& context) {
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    if (!stopped(static_cast<int>(i), tick_)) continue;
+    wheels_[i] = {0.0, 0.0};
+    if (failure_tick_[i] == tick_ && carrying_[i] >= 0) drop_seed(static_cast<int>(i), context);
+  }
+}
+
+// The seed goes back on the ground where the robot stopped. Seeds then no longer only ever
+// disappear, which the seed-free zones rely on: every zone is dropped, to be found anew.
+void World::drop_seed(int robot, StepContext& context) {
+  const int s = carrying_[robot];
+  seeds_[s] = poses_[robot].position;
+  seed_state_[s] = SeedState::ground;
+  carrying_[robot] = -1;
+  ++drops_;
+  seed_grid_ = StaticGrid(config_->arena_half_m, 0.25, seeds_);
+  for (int k = 0; k < seed_count(); ++k) {
+    if (seed_state_[k] != SeedState::ground) seed_grid_.retire(k);
+  }
+  std::fill(context.seed_free_state_.begin(), context.seed_free_state_.end(), 0);
+}
+
+void World::drift_odometry(int64_t tick) {
+  const double drift = config_->errors.odometry_drift;
+  const double nest2 = config_->nest_radius_m * config_->nest_radius_m;
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    const Vec2 p = poses_[i].position;
+    if (p.norm2() <= nest2) {
+      odometry_error_[i] = {0.0, 0.0};  // the light above the nest resets the estimate
+      continue;
+    }
+    const double d = std::sqrt(distance2(p, odometry_from_[i]));
+    if (d == 0.0) continue;
+    Rng rng = error_stream(trial_seed_, ErrorKind::odometry, static_cast<int>(i), tick);
+    odometry_error_[i] = odometry_error_[i] + gaussian_offset(rng, drift * std::sqrt(d));
+  }
+}
+
+Vec2 World::believed_position(int robot) const {
+  const ErrorModels& errors = config_->errors;
+  Vec2 p = poses_[robot].position + odometry_error_[robot];
+  if (errors.position_noise_m > 0) {
+    Rng rng = error_stream(trial_seed_, ErrorKind::position, robot, tick_);
+    p = p + gaussian_offset(rng, errors.position_noise_m);
+  }
+  return p;
 }
 
 void World::index_robots() {
@@ -158,6 +234,7 @@ void World::lay_pheromones(std::span<const RobotCommand> commands, StepContext& 
   const WorldConfig& c = *config_;
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     const RobotCommand& command = commands[i];
+    if (stopped(static_cast<int>(i), tick_)) continue;
     if (command.lay == LayPheromone::here) {
       const Vec2 p = poses_[i].position;
       if (c.pheromone_reinforcement) {
@@ -180,9 +257,12 @@ void World::pick_up_and_deliver(std::span<const RobotCommand> commands, bool pic
   events_.clear();
   const double pick2 = sensing_.radius_m * sensing_.radius_m;
   const double nest2 = config_->nest_radius_m * config_->nest_radius_m;
+  const double miss = config_->errors.detection_miss;
+  const int64_t tick = tick_ - 1;  // the tick being completed
   for (std::size_t i = 0; i < poses_.size(); ++i) {
     picked_up_[i] = 0;
     delivered_[i] = 0;
+    if (stopped(static_cast<int>(i), tick)) continue;
     const Vec2 p = poses_[i].position;
     if (carrying_[i] < 0) {
       if (!pickup_tick || !commands[i].looking) continue;
@@ -199,6 +279,11 @@ void World::pick_up_and_deliver(std::span<const RobotCommand> commands, bool pic
           best_d2 = d2;
         }
       });
+      if (best >= 0 && miss > 0 &&
+          error_stream(trial_seed_, ErrorKind::detection, static_cast<int>(i), tick)
+              .bernoulli(miss)) {
+        continue;  // the robot fails to detect the seed at this check
+      }
       if (best >= 0) {
         seed_state_[best] = SeedState::carried;
         seed_grid_.retire(best);
@@ -267,7 +352,7 @@ bool World::conservation_holds() const {
   const int held = static_cast<int>(
       std::count_if(carrying_.begin(), carrying_.end(), [](int s) { return s >= 0; }));
   return ground + carried + delivered == seed_count() && carried == held &&
-         delivered == deliveries_ && carried + delivered == pickups_;
+         delivered == deliveries_ && carried + delivered + drops_ == pickups_;
 }
 
 }  // namespace forage

@@ -64,6 +64,11 @@ class World {
 
   // Queries a localised controller may make of the world.
   int count_seeds_on_ground_within(Vec2 p, double radius) const;
+  // A robot's own seed sensor: the seeds on the ground within `radius` of where it really is
+  // (whatever it believes, ErrorModels).
+  int count_seeds_on_ground_around(int robot, double radius) const {
+    return count_seeds_on_ground_within(poses_[robot].position, radius);
+  }
   bool any_seed_on_ground_within(Vec2 p, double radius) const;
   const PheromoneField& pheromones() const { return pheromones_; }
 
@@ -82,6 +87,15 @@ class World {
   int deliveries() const { return deliveries_; }
   int carried_count() const { return pickups_ - deliveries_; }
   int64_t last_delivery_tick() const { return last_delivery_tick_; }
+  // Robot failure (ErrorModels::failure_mean_s): the tick from which the robot is stopped for
+  // good (kNeverFails: never), and whether a completed tick has stopped it.
+  int64_t failure_tick(int robot) const { return failure_tick_[robot]; }
+  bool failed(int robot) const { return failure_tick_[robot] < tick_; }
+  // Seeds dropped by failing robots (back on the ground where each robot stopped).
+  int drops() const { return drops_; }
+  // Where the robot believes it is this tick: its position with the localisation errors of
+  // ErrorModels (the position itself without them). Only observations carry it.
+  Vec2 believed_position(int robot) const;
   // Fitness of SPEC 1: 1 per pickup + 2 per delivery.
   double fitness() const { return pickups_ + 2.0 * deliveries_; }
   // seeds on the ground + carried + delivered == all seeds (checked each tick in debug builds).
@@ -89,6 +103,13 @@ class World {
 
  private:
   void check_context(const StepContext& context) const;
+  bool stopped(int robot, int64_t tick) const { return failure_tick_[robot] <= tick; }
+  // The error models' parts of a tick (each called only when its model is on).
+  void add_wheel_noise();
+  void stop_failed_robots(StepContext& context);
+  void drop_seed(int robot, StepContext& context);
+  void drift_odometry(int64_t tick);
+  void add_sensor_noise(unsigned sensors, int robot, RobotObservation& o) const;
   void pick_up_and_deliver(std::span<const RobotCommand> commands, bool pickup_tick,
                            StepContext& context);
   void lay_pheromones(std::span<const RobotCommand> commands, StepContext& context);
@@ -114,6 +135,7 @@ class World {
   const WorldConfig* config_;
   const Distribution* distribution_;
   SeedSensing sensing_;
+  uint64_t trial_seed_;
   std::vector<Vec2> seeds_;
   std::vector<SeedState> seed_state_;
   StaticGrid seed_grid_;
@@ -122,6 +144,9 @@ class World {
   std::vector<uint8_t> picked_up_;
   std::vector<uint8_t> delivered_;
   std::vector<WheelSpeeds> wheels_;
+  std::vector<int64_t> failure_tick_;
+  std::vector<Vec2> odometry_error_;  // believed minus true position, from the drift
+  std::vector<Vec2> odometry_from_;   // positions before the tick's motion (with a drift)
   std::vector<SeedEvent> events_;
   PheromoneField pheromones_;
   std::unique_ptr<PhysicsEngine> physics_;
@@ -136,6 +161,7 @@ class World {
   int pickups_ = 0;
   int deliveries_ = 0;
   int64_t last_delivery_tick_ = -1;
+  int drops_ = 0;
 };
 
 // Start poses (SPEC 1). `square`: uniform in the start square, not overlapping, random headings;

@@ -37,6 +37,7 @@ enum StreamTag : uint64_t {
   kTagEvolution = 7,
   kTagEnvironment = 8,
   kTagGeneration = 9,
+  kTagErrors = 10,
 };
 
 // xoshiro256** 1.0 (Blackman & Vigna): small state, fast, statistically strong.

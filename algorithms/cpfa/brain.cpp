@@ -48,7 +48,8 @@ double informed_turn_stddev_rad(double omega_rad, double lambda_id, int informed
 CpfaBrain::CpfaBrain(const CpfaModel& model, const TrialContext& trial, int robot)
     : m_(&model),
       nav_(model.navigation),
-      rng_(derive_seed(trial.trial_seed, {kTagController, static_cast<uint64_t>(robot)})) {}
+      rng_(derive_seed(trial.trial_seed, {kTagController, static_cast<uint64_t>(robot)})),
+      robot_(robot) {}
 
 RobotCommand CpfaBrain::step(const RobotObservation& o, const World& world) {
   lay_this_tick_ = false;
@@ -151,8 +152,9 @@ void CpfaBrain::take_search_step(const RobotObservation& o) {
 void CpfaBrain::start_survey(const RobotObservation& o, const World& world) {
   state_ = CpfaState::surveying;
   has_site_ = true;
-  site_ = o.position;
-  site_count_ = 1 + world.count_seeds_on_ground_within(site_, m_->constants.site_radius_m);
+  site_ = o.position;  // where it believes it is (ErrorModels): what it will come back to
+  // Counted by its own sensor, around where it really is.
+  site_count_ = 1 + world.count_seeds_on_ground_around(robot_, m_->constants.site_radius_m);
   survey_turns_ = 0;
   nav_.turn_to(0.0);
 }

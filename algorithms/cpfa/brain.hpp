@@ -19,7 +19,8 @@ struct CpfaConstants {
   double search_step_m = 0.08;
   double site_radius_m = 0.283;  // the seeds counted around a pickup
   double decisions_per_second = 2.0;
-  double original_pickup_radius_m = 0.13;  // CPFA-ARGoS's, checked at each decision (rules = originals)
+  double original_pickup_radius_m =
+      0.13;  // CPFA-ARGoS's, checked at each decision (rules = originals)
   ReturnTo return_to = ReturnTo::centre;
   bool look_always = false;  // look for seeds in every state (the first SPEC's rule)
   Avoidance avoidance = Avoidance::rays;
@@ -80,6 +81,7 @@ class CpfaBrain {
   const CpfaModel* m_;
   Navigator nav_;
   Rng rng_;
+  int robot_;  // its index in the world, for its own seed sensor
   CpfaState state_ = CpfaState::departing_uninformed;
   bool started_ = false;
   bool lay_this_tick_ = false;

@@ -30,13 +30,22 @@ struct TrialsRunner {
 
   std::string run(std::string_view payload) const {
     const json j = json::parse(payload);
-    const auto algorithm = make(j.at("algorithm").get<std::string>(),
-                                j.at("settings").get<std::map<std::string, std::string>>(), world);
-    const BatchSetup setup{&world, j.at("robots").get<int>(),
+    WorldConfig conditions = world;
+    if (j.contains("world")) {
+      TomlReader root = TomlReader::from_string(j["world"].get<std::string>(), "trials payload");
+      TomlReader w = root.table("world");
+      read_world_config(w, conditions);
+      root.finish();
+    }
+    const auto algorithm =
+        make(j.at("algorithm").get<std::string>(),
+             j.at("settings").get<std::map<std::string, std::string>>(), conditions);
+    const BatchSetup setup{&conditions, j.at("robots").get<int>(),
                            parse_physics(j.at("physics").get<std::string>()), 0};
     std::vector<TrialSpec> trials;
     for (const json& t : j.at("trials")) {
-      trials.push_back({t.at(0).get<uint64_t>(), &world.distribution(t.at(1).get<std::string>())});
+      trials.push_back(
+          {t.at(0).get<uint64_t>(), &conditions.distribution(t.at(1).get<std::string>())});
     }
     json out = json::array();
     for (const TrialResult& r : run_batch(*algorithm, setup, trials)) out.push_back(result_json(r));
@@ -55,12 +64,13 @@ Job trials_job(const std::string& toml_document, std::optional<double> duration_
 std::string encode_trials_request(const TrialsRequest& r) {
   json trials = json::array();
   for (const auto& t : r.trials) trials.push_back({t.seed, t.distribution});
-  return json{{"algorithm", r.algorithm},
-              {"settings", r.settings},
-              {"robots", r.robots},
-              {"physics", physics_name(r.physics)},
-              {"trials", trials}}
-      .dump();
+  json j{{"algorithm", r.algorithm},
+         {"settings", r.settings},
+         {"robots", r.robots},
+         {"physics", physics_name(r.physics)},
+         {"trials", trials}};
+  if (!r.world.empty()) j["world"] = r.world;
+  return j.dump();
 }
 
 std::vector<TrialResult> decode_trials_results(std::string_view text) {

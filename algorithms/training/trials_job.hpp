@@ -35,6 +35,9 @@ struct TrialsRequest {
     std::string distribution;
   };
   std::vector<Trial> trials;
+  // [world] keys over the context's world for these trials (an evaluation's conditions, e.g.
+  // an error model's level), as a TOML document; empty: the context's world as it is.
+  std::string world;
 };
 
 // The job whose context is `toml_document`'s [world] table, its trial length replaced by

@@ -94,6 +94,13 @@ void read_world_config(TomlReader& w, WorldConfig& c) {
   w.get("box2d_max_torque_nm", c.box2d_max_torque_nm, 0.0, 1e6);
   w.get("box2d_friction", c.box2d_friction, 0.0, 10.0);
   w.get("box2d_damping_per_s", c.box2d_damping_per_s, 0.0, 1000.0);
+  ErrorModels& e = c.errors;
+  w.get("position_noise_m", e.position_noise_m, 0.0, 10.0);
+  w.get("odometry_drift", e.odometry_drift, 0.0, 10.0);
+  w.get("detection_miss", e.detection_miss, 0.0, 1.0);
+  w.get("wheel_noise", e.wheel_noise, 0.0, 10.0);
+  w.get("sensor_noise", e.sensor_noise, 0.0, 10.0);
+  w.get("failure_mean_s", e.failure_mean_s, 0.0, 1e9);
   read_distributions(w, c);
   w.finish();
   validate_world_config(c, w.source());

@@ -210,7 +210,8 @@ std::vector<std::string> trial_payloads(const ExperimentSpec& spec, const Budget
                         settings_of(g.variant, *g.evaluation),
                         g.robots,
                         PhysicsKind::kinematic,
-                        {}};
+                        {},
+                        g.evaluation->world};
   std::vector<std::string> payloads;
   for (int k = 0; k < b.eval_trials; ++k) {
     // The same environments for every controller evaluated at this size and distribution; one
@@ -388,7 +389,7 @@ ExperimentPlan plan_experiment(const ExperimentSpec& spec, const ExperimentOptio
         if (v.controller != name) continue;
         found = true;
         if (!trained_here || v.train != "evolve") {
-          make_algorithm_from_map(v.algorithm, settings_of(v, e), plan.world);
+          make_algorithm_from_map(v.algorithm, settings_of(v, e), e.conditions);
         }
         const std::vector<int> sizes = e.at_training_size && v.trained_robots > 0
                                            ? std::vector<int>{v.trained_robots}
@@ -430,6 +431,13 @@ ordered_json start_manifest(const ExperimentSpec& spec, const ExperimentOptions&
                         {"backend", backend.describe()},
                         {"finished", false},
                         {"text", spec.text}};
+  // The rules of each evaluation that changes the world for its trials (an error model's
+  // level, say), by label.
+  ordered_json evaluation_rules = ordered_json::object();
+  for (const auto& e : spec.evaluations) {
+    if (!e.world.empty()) evaluation_rules[e.label] = world_rules_json(e.conditions);
+  }
+  if (!evaluation_rules.empty()) manifest["evaluation_world_rules"] = evaluation_rules;
   ordered_json variants_json = ordered_json::array();
   for (const auto& v : plan.variants) variants_json.push_back(variant_json(v, o.out));
   manifest["variants"] = variants_json;

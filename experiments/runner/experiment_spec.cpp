@@ -121,7 +121,15 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
     t.get_name("label", v.label);
     t.get("controllers", v.controllers);
     t.get("distributions", v.distributions);
-    check_distribution_names(t, "distributions", v.distributions, s.world);
+    v.conditions = s.world;
+    TomlReader world_keys = t.table("world");
+    if (!world_keys.raw().empty()) {
+      toml::table document;
+      document.insert("world", world_keys.raw());
+      v.world = toml_text(document);
+      read_world_config(world_keys, v.conditions);
+    }
+    check_distribution_names(t, "distributions", v.distributions, v.conditions);
     t.get("robots", v.robots, 1, kMaxRobots);
     t.get("at_training_size", v.at_training_size);
     t.get_name("from_experiment", v.from_experiment);

@@ -8,7 +8,7 @@
 //   [[controller]] name, algorithm, train = "evolve" | "none" | "file", distributions,
 //                 per_distribution, robots, environments ("fresh" | "fixed"), file, settings
 //   [[evaluation]] label, controllers, distributions, robots, at_training_size,
-//                 from_experiment, settings
+//                 from_experiment, settings, world (world settings for its trials alone)
 //   [world]       any world setting (arena/config.hpp)
 #include <cstdint>
 #include <map>
@@ -29,13 +29,13 @@ struct Budget {
 
 struct ControllerSpec {
   std::string name;
-  std::string algorithm;          // a registered algorithm
-  std::string train = "none";     // evolve: by the algorithm's trainer; file: committed
+  std::string algorithm;                   // a registered algorithm
+  std::string train = "none";              // evolve: by the algorithm's trainer; file: committed
   std::vector<std::string> distributions;  // trained on
-  bool per_distribution = true;   // one controller per distribution, or one for all of them
-  std::vector<int> robots;        // one controller per swarm size trained at
+  bool per_distribution = true;  // one controller per distribution, or one for all of them
+  std::vector<int> robots;       // one controller per swarm size trained at
   std::string environments = "fresh";
-  std::string file;               // train = "file": the genome or parameter file
+  std::string file;  // train = "file": the genome or parameter file
   std::map<std::string, std::string> settings;
 };
 
@@ -48,6 +48,11 @@ struct EvaluationSpec {
   std::string from_experiment;    // controllers trained by another experiment (its output
                                   // folder is a sibling of this one's)
   std::map<std::string, std::string> settings;
+  // [evaluation.world]: world keys over the experiment's [world] for these trials alone (an
+  // error model's level, a larger arena), as a TOML document; empty: none. `conditions` is the
+  // experiment's world with them.
+  std::string world;
+  WorldConfig conditions;
 };
 
 struct ExperimentSpec {

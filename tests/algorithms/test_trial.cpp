@@ -40,6 +40,39 @@ TEST(Trial, ResultsDoNotDependOnThreadsOrBatching) {
   EXPECT_FALSE(same(serial[0], serial[1]));
 }
 
+// Every error model on: the noise comes from per-robot streams of (trial, kind, robot, tick), so
+// threads and lockstep batches give the same trials; and the errors do change them.
+TEST(Trial, ErrorModelsDoNotDependOnThreadsOrBatching) {
+  for (const char* name : {"cpfa", "neatfa", "ddsa"}) {
+    Fixture clean;
+    WorldConfig& world = clean.world;
+    world.errors = {0.05, 0.05, 0.2, 0.1, 0.1, 600.0};
+    const auto algorithm = make_algorithm(name, {}, world);
+    const auto serial = run_trials(*algorithm, clean.setup, clean.specs, 1, 1);
+    const auto lockstep = run_trials(*algorithm, clean.setup, clean.specs, 1, 4);
+    const auto threaded = run_trials(*algorithm, clean.setup, clean.specs, 2);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_TRUE(same(serial[k], lockstep[k])) << name << " " << k;
+      EXPECT_TRUE(same(serial[k], threaded[k])) << name << " " << k;
+    }
+    world.errors = {};
+    const auto without = run_trials(*make_algorithm(name, {}, world), clean.setup, clean.specs, 1);
+    int differ = 0;
+    for (int k = 0; k < 4; ++k) differ += !same(serial[k], without[k]);
+    EXPECT_GT(differ, 0) << name << ": the errors changed nothing";
+  }
+}
+
+TEST(Trial, ADetectionErrorOfOneCollectsNothing) {
+  Fixture f;
+  f.world.errors.detection_miss = 1.0;
+  for (const char* name : {"cpfa", "ddsa", "neatfa", "levy", "random"}) {
+    for (const auto& r : run_trials(*make_algorithm(name, {}, f.world), f.setup, f.specs, 2)) {
+      EXPECT_EQ(r.pickups, 0) << name;
+    }
+  }
+}
+
 TEST(Trial, BothEnginesAreDeterministic) {
   for (PhysicsKind p : {PhysicsKind::kinematic, PhysicsKind::box2d}) {
     Fixture f(p, 2);

@@ -2,6 +2,7 @@
 
 #include "algorithms/registry.hpp"
 #include "algorithms/training/trials_job.hpp"
+#include "common/error.hpp"
 #include "common/evaluation.hpp"
 
 namespace forage {
@@ -74,6 +75,19 @@ TEST(TrialsJob, TheContextSetsTheWorldAndTheTrialLength) {
   const auto short_trial = evaluate(trials_job(kContext, 10.0), r);
   const auto long_trial = evaluate(trials_job(kContext, 600.0), r);
   EXPECT_LT(short_trial[0].deliveries, long_trial[0].deliveries);
+}
+
+// A payload's [world] keys apply to its own trials, over the context's world.
+TEST(TrialsJob, APayloadsWorldKeysApplyToItsTrialsAlone) {
+  register_algorithm_jobs();
+  const Job job = trials_job(kContext, 120.0);
+  TrialsRequest blind = request({{41, "random"}});
+  blind.world = "[world]\ndetection_miss = 1.0\n";
+  EXPECT_EQ(evaluate(job, blind)[0].pickups, 0);
+  EXPECT_GT(evaluate(job, request({{41, "random"}}))[0].pickups, 0);
+  TrialsRequest bad = request({{41, "random"}});
+  bad.world = "[world]\ndetection_miss = 2.0\n";
+  EXPECT_THROW(evaluate(job, bad), UserError);
 }
 
 }  // namespace
