@@ -9,6 +9,7 @@
 namespace forage {
 
 int Distribution::seed_count() const {
+  if (poisson.centres > 0) return poisson.centres * poisson.seeds_per_centre;
   int n = 0;
   for (const auto& g : clusters) n += g.side * g.side * g.count;
   return n;
@@ -16,9 +17,9 @@ int Distribution::seed_count() const {
 
 std::vector<Distribution> standard_distributions() {
   return {
-      {"random", {{1, 256}}},
-      {"semi-clustered", {{8, 1}, {4, 4}, {2, 16}, {1, 64}}},
-      {"clustered", {{8, 4}}},
+      {"random", {{1, 256}}, {}},
+      {"semi-clustered", {{8, 1}, {4, 4}, {2, 16}, {1, 64}}, {}},
+      {"clustered", {{8, 4}}, {}},
   };
 }
 

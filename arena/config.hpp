@@ -13,9 +13,20 @@ struct ClusterGroup {
   int count = 0;
 };
 
+// A Poisson cluster (Thomas) process, beyond the SPEC's layouts (experiment 5): `centres`
+// cluster centres uniform in the seed bound, `seeds_per_centre` seeds around each, offset from
+// it by N(0, spread_m^2) per axis (an offset that leaves the bound, falls near the nest or next
+// to a seed already placed is drawn again).
+struct PoissonClusters {
+  int centres = 0;  // 0: the distribution is square clusters
+  int seeds_per_centre = 0;
+  double spread_m = 0.5;
+};
+
 struct Distribution {
   std::string name;
   std::vector<ClusterGroup> clusters;  // placed in the listed order (largest first)
+  PoissonClusters poisson;             // used instead when poisson.centres > 0
   int seed_count() const;
 };
 

@@ -41,10 +41,50 @@ class PlacementGrid {
   std::unordered_map<uint64_t, std::vector<Vec2>> cells_;
 };
 
+// A Poisson cluster process: the centres first (uniform in the bound), then each centre's
+// seeds around it in turn.
+std::vector<Vec2> place_poisson_clusters(const WorldConfig& config, const Distribution& d,
+                                         Rng& rng) {
+  const PoissonClusters& pc = d.poisson;
+  const double bound = config.seed_bound_m;
+  const double separation = config.seed_separation_m;
+  const double clearance2 = config.nest_clearance_m * config.nest_clearance_m;
+  std::vector<Vec2> centres;
+  for (int c = 0; c < pc.centres; ++c)
+    centres.push_back({rng.uniform(-bound, bound), rng.uniform(-bound, bound)});
+  std::vector<Vec2> seeds;
+  seeds.reserve(d.seed_count());
+  PlacementGrid grid(separation);
+  for (int c = 0; c < pc.centres; ++c) {
+    for (int k = 0; k < pc.seeds_per_centre; ++k) {
+      bool placed = false;
+      for (int attempt = 0; attempt < config.placement_attempts && !placed; ++attempt) {
+        const Vec2 p{centres[c].x + rng.normal(0.0, pc.spread_m),
+                     centres[c].y + rng.normal(0.0, pc.spread_m)};
+        if (std::abs(p.x) > bound || std::abs(p.y) > bound || p.norm2() < clearance2 ||
+            !grid.clear_of_all(p, separation)) {
+          continue;
+        }
+        grid.add(p);
+        seeds.push_back(p);
+        placed = true;
+      }
+      if (!placed) {
+        fail(
+            "distribution '{}': could not place seed {} of cluster {} after {} attempts (a "
+            "spread too small for its seeds, or a centre near the nest?)",
+            d.name, k + 1, c + 1, config.placement_attempts);
+      }
+    }
+  }
+  return seeds;
+}
+
 }  // namespace
 
 std::vector<Vec2> place_seeds(const WorldConfig& config, const Distribution& distribution,
                               Rng& rng) {
+  if (distribution.poisson.centres > 0) return place_poisson_clusters(config, distribution, rng);
   const double bound = config.seed_bound_m;
   const double spacing = config.cluster_spacing_m;
   const double separation = config.seed_separation_m;

@@ -10,12 +10,16 @@ summary.csv). Every figure that the given results allow is drawn, as PNG and SVG
   figure7   NeatFA controllers evaluated on each distribution at swarm size 6
   figure8   the general NeatFA controller across swarm sizes, each distribution
   ablation  NeatFA with and without pheromone laying
+  figure9   collected against each error model's level, 6 and 30 robots (experiment 4), with
+            95 % confidence bands of the mean
+  figure10  the committed controllers on conditions none was trained on (experiment 5)
 Bars and points are means over trials; error bars one standard deviation. The measure is
 seeds delivered to the nest / 256 (not the paper's fitness percent, which counts a seed still
 carried at the end as a third).
 """
 import argparse
 import csv
+import math
 import os
 import sys
 
@@ -43,6 +47,7 @@ def read_rows(dirs):
             for r in csv.DictReader(f):
                 r["robots"] = int(r["robots"])
                 r["trained_robots"] = int(r["trained_robots"])
+                r["n"] = int(r["n"])
                 for k in ("percent_mean", "percent_std"):
                     r[k] = float(r[k])
                 rows.append(r)
@@ -191,6 +196,113 @@ def ablation(rows, out):
     save(fig, out, "ablation")
 
 
+# Experiment 4's error models: label "KEY-LEVEL" (or "none", every model's level 0) -> the
+# panel's title, its x axis and the level as plotted.
+ERROR_MODELS = {
+    "position_noise_m": ("Localisation: position noise", "sd per reading (m)", float),
+    "odometry_drift": ("Localisation: odometry drift", "drift (m per sqrt m driven)", float),
+    "detection_miss": ("Detection", "probability of missing a seed per check", float),
+    "wheel_noise": ("Actuators", "wheel speed noise (relative sd)", float),
+    "sensor_noise": ("NeatFA's light and range sensors", "noise sd", float),
+    "failure_mean_s": ("Robot failure", "failures per robot-hour", lambda v: 3600.0 / float(v)),
+}
+ERROR_SERIES = {"cpfa": ("CPFA", "#7f7f7f", "-"), "cpfa-retuned": ("CPFA re-tuned under noise", "#7f7f7f", "--"),
+                "ddsa": ("DDSA", "#ff7f0e", "-"), "neatfa-general": ("NeatFA (general)", "#2ca02c", "-"),
+                "levy": ("Levy", "#9467bd", "-")}
+
+
+def error_level(label):
+    """(model, level) of an experiment 4 label; ("none", 0) for the error-free runs; None else."""
+    if label == "none":
+        return "none", 0.0
+    key, _, level = label.rpartition("-")
+    if key in ERROR_MODELS:
+        return key, ERROR_MODELS[key][2](level)
+    return None
+
+
+def figure9(rows, out):
+    points = {}  # (model, robots, controller) -> {level: (mean, half width of the 95 % CI)}
+    sizes, models = set(), [m for m in ERROR_MODELS]
+    for r in rows:
+        level = error_level(r["label"])
+        if level is None or r["controller"] not in ERROR_SERIES:
+            continue
+        ci = 1.96 * r["percent_std"] / math.sqrt(max(r["n"], 1))
+        keys = models if level[0] == "none" else [level[0]]
+        for m in keys:
+            points.setdefault((m, r["robots"], r["controller"]), {})[level[1]] = (r["percent_mean"], ci)
+        sizes.add(r["robots"])
+    points = {k: v for k, v in points.items() if len(v) >= 2}
+    if not points:
+        return
+    sizes = sorted(sizes)
+    fig, axes = plt.subplots(len(sizes), len(models), figsize=(3.2 * len(models), 3.0 * len(sizes)),
+                             squeeze=False, sharey="row")
+    for row, n in enumerate(sizes):
+        for col, m in enumerate(models):
+            ax = axes[row][col]
+            for controller, (label, colour, style) in ERROR_SERIES.items():
+                pts = sorted(points.get((m, n, controller), {}).items())
+                if not pts:
+                    continue
+                xs = [p[0] for p in pts]
+                mean = [p[1][0] for p in pts]
+                half = [p[1][1] for p in pts]
+                ax.plot(xs, mean, style, marker="o", markersize=3, color=colour, label=label)
+                ax.fill_between(xs, [a - h for a, h in zip(mean, half)], [a + h for a, h in zip(mean, half)],
+                                color=colour, alpha=0.15)
+            ax.set_title(f"{ERROR_MODELS[m][0]}, {n} robots", fontsize=8)
+            ax.set_xlabel(ERROR_MODELS[m][1], fontsize=7)
+            ax.tick_params(labelsize=7)
+            ax.set_ylim(bottom=0)
+            ax.grid(alpha=0.3)
+            if col == 0:
+                ax.set_ylabel("seeds collected (%)", fontsize=8)
+    axes[0][0].legend(fontsize=6)
+    fig.suptitle("Experiment 4: the committed controllers under error (semi-clustered)", fontsize=10)
+    fig.tight_layout()
+    save(fig, out, "figure9")
+
+
+# Experiment 5's conditions, by label, in the figure's order.
+GENERALISATION_LABELS = ["training", "poisson", "seeds", "arena-20m"]
+
+
+def figure10(rows, out):
+    bars = {}  # robots -> {(label, distribution): {controller: (mean, ci)}}
+    for r in rows:
+        if r["label"] not in GENERALISATION_LABELS or r["controller"] not in ERROR_SERIES:
+            continue
+        ci = 1.96 * r["percent_std"] / math.sqrt(max(r["n"], 1))
+        bars.setdefault(r["robots"], {}).setdefault((r["label"], r["evaluated_on"]), {})[r["controller"]] = (
+            r["percent_mean"], ci)
+    if not bars:
+        return
+    sizes = sorted(bars)
+    widths = [len(bars[n]) for n in sizes]
+    fig, axes = plt.subplots(1, len(sizes), figsize=(sum(1.3 * w + 1 for w in widths), 4.5), squeeze=False,
+                             gridspec_kw={"width_ratios": widths}, sharey=True)
+    controllers = [c for c in ERROR_SERIES if c != "cpfa-retuned"]
+    for ax, n in zip(axes[0], sizes):
+        conditions = sorted(bars[n], key=lambda k: (GENERALISATION_LABELS.index(k[0]), k[1]))
+        width = 0.8 / len(controllers)
+        for i, c in enumerate(controllers):
+            xs = [j + (i - (len(controllers) - 1) / 2) * width for j in range(len(conditions))]
+            vals = [bars[n][k].get(c, (0.0, 0.0)) for k in conditions]
+            label, colour, _ = ERROR_SERIES[c]
+            ax.bar(xs, [v[0] for v in vals], width, yerr=[v[1] for v in vals], capsize=2, color=colour,
+                   label=label)
+        ax.set_xticks(range(len(conditions)), [k[1] for k in conditions], rotation=30, ha="right", fontsize=7)
+        ax.set_title(f"{n} robots", fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0][0].set_ylabel("seeds collected (%)")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("Experiment 5: trained on 6 robots, evaluated where none was trained (95 % CI)", fontsize=10)
+    fig.tight_layout()
+    save(fig, out, "figure10")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("dirs", nargs="+")
@@ -198,7 +310,7 @@ def main():
     a = p.parse_args()
     rows = read_rows(a.dirs)
     out = a.out or os.path.join(a.dirs[0], "figures")
-    for fn in (figure6, figure7, figure8, ablation):
+    for fn in (figure6, figure7, figure8, ablation, figure9, figure10):
         fn(rows, out)
 
 

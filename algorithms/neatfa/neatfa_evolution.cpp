@@ -48,6 +48,7 @@ class BackendEvaluator final : public neat::Evaluator {
                              {"lay_pheromones", c_.controller.lay_pheromones ? "true" : "false"}},
                             c_.robots,
                             c_.physics,
+                            {},
                             {}};
       for (const TrialSpec& t : neatfa_fitness_trials(c_, seeds[i])) {
         request.trials.push_back({t.seed, t.distribution->name});

@@ -26,23 +26,45 @@ void read_choice(TomlReader& t, std::string_view key, Enum& value, int count,
           fmt::format("unknown value '{}' (expected one of: {})", text, fmt::join(names, ", ")));
 }
 
+// cluster_sides and cluster_counts: square clusters (SPEC 1).
+void read_square_clusters(TomlReader& t, std::vector<ClusterGroup>& clusters) {
+  std::vector<int> sides, counts;
+  if (!t.get("cluster_sides", sides, 1, 1000)) t.error("cluster_sides", "missing");
+  if (!t.get("cluster_counts", counts, 0, kMaxSeeds)) t.error("cluster_counts", "missing");
+  if (sides.size() != counts.size() || sides.empty()) {
+    t.error("cluster_counts", "must have one entry per cluster side");
+  }
+  int64_t seeds = 0;  // summed in 64 bits: sides^2 x counts overflows an int
+  for (std::size_t i = 0; i < sides.size(); ++i) {
+    clusters.push_back({sides[i], counts[i]});
+    seeds += int64_t{sides[i]} * sides[i] * counts[i];
+    if (seeds > kMaxSeeds) {
+      t.error("cluster_counts", fmt::format("more than {} seeds in one distribution", kMaxSeeds));
+    }
+  }
+}
+
+// poisson_centres, poisson_seeds_per_centre and poisson_spread_m: a Poisson cluster process.
+void read_poisson_clusters(TomlReader& t, PoissonClusters& p) {
+  t.get("poisson_centres", p.centres, 1, kMaxSeeds);
+  if (!t.get("poisson_seeds_per_centre", p.seeds_per_centre, 1, kMaxSeeds)) {
+    t.error("poisson_seeds_per_centre", "missing");
+  }
+  t.get("poisson_spread_m", p.spread_m, 0.0, 100.0);
+  if (int64_t{p.centres} * p.seeds_per_centre > kMaxSeeds) {
+    t.error("poisson_seeds_per_centre",
+            fmt::format("more than {} seeds in one distribution", kMaxSeeds));
+  }
+}
+
 void read_distributions(TomlReader& world, WorldConfig& config) {
   for (TomlReader& t : world.tables("distributions")) {
     Distribution d;
     if (!t.get_name("name", d.name)) t.error("name", "a distribution needs a name");
-    std::vector<int> sides, counts;
-    if (!t.get("cluster_sides", sides, 1, 1000)) t.error("cluster_sides", "missing");
-    if (!t.get("cluster_counts", counts, 0, kMaxSeeds)) t.error("cluster_counts", "missing");
-    if (sides.size() != counts.size() || sides.empty()) {
-      t.error("cluster_counts", "must have one entry per cluster side");
-    }
-    int64_t seeds = 0;  // summed in 64 bits: sides^2 x counts overflows an int
-    for (std::size_t i = 0; i < sides.size(); ++i) {
-      d.clusters.push_back({sides[i], counts[i]});
-      seeds += int64_t{sides[i]} * sides[i] * counts[i];
-      if (seeds > kMaxSeeds) {
-        t.error("cluster_counts", fmt::format("more than {} seeds in one distribution", kMaxSeeds));
-      }
+    if (t.has("poisson_centres")) {
+      read_poisson_clusters(t, d.poisson);
+    } else {
+      read_square_clusters(t, d.clusters);
     }
     t.finish();
     bool replaced = false;

@@ -132,10 +132,10 @@ class ScriptedTrial {
 
 // Dense single seeds: a searching robot picks one up within seconds.
 Distribution dense_seeds() {
-  return {"dense", {{1, 1500}}};
+  return {"dense", {{1, 1500}}, {}};
 }
 Distribution one_seed() {
-  return {"one", {{1, 1}}};
+  return {"one", {{1, 1}}, {}};
 }
 
 bool on_edge(Vec2 t) {

@@ -79,7 +79,7 @@ struct LoneTrip {
 void lone_trip(LoneTrip& trip, Settings settings) {
   WorldConfig& world = trip.world;
   world.end_when_all_delivered = false;
-  const Distribution one{"one", {{1, 1}}};
+  const Distribution one{"one", {{1, 1}}, {}};
   // A trial whose seed lies a few rings out, beyond the start square (not found on the way in).
   uint64_t seed = 0;
   for (;; ++seed) {
@@ -210,7 +210,7 @@ TEST(DdsaController, FollowsItsLegsAtFullSpeed) {
   // heading held within 0.1 rad) keeps it below 0.16 m/s.
   WorldConfig world;
   world.end_when_all_delivered = false;
-  const Distribution none{"none", {}};
+  const Distribution none{"none", {}, {}};
   const auto plan = plan_spiral({1, 1, 0.16, 4.9, 0});
   const Recorder rec = run_one(*ddsa(world), world, none, 1, 3, 6000);
   std::size_t start = 0;
@@ -241,7 +241,7 @@ TEST(DdsaController, FollowsItsLegsAtFullSpeed) {
 TEST(DdsaController, FinishedRobotStopsWhereItIs) {
   WorldConfig world;
   world.end_when_all_delivered = false;
-  const Distribution none{"none", {}};
+  const Distribution none{"none", {}, {}};
   Settings s;
   s.set("area_half_m", "0.5");  // three rings: a plan of 49 waypoints
   const auto plan = plan_spiral({1, 1, 0.16, 0.5, 0});

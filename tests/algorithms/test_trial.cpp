@@ -99,7 +99,7 @@ TEST(Trial, ScoresFollowTheSpec) {
 TEST(Trial, EndsEarlyWhenEverySeedIsDelivered) {
   WorldConfig world;
   world.duration_s = 600;
-  world.distributions.push_back({"near", {{1, 1}}});
+  world.distributions.push_back({"near", {{1, 1}}, {}});
   world.seed_bound_m = 0.6;  // one seed near the nest
   auto algorithm = make_algorithm("random", {}, world);
   const TrialSpec spec{trial_seed(1, 0), &world.distribution("near")};

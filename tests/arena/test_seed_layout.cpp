@@ -79,10 +79,10 @@ TEST(SeedLayout, SemiClusteredHasSixtyFourSingles) {
 TEST(SeedLayout, ImpossibleLayoutIsAnErrorNotALoop) {
   WorldConfig c;
   c.placement_attempts = 200;
-  c.distributions.push_back({"packed", {{1, 20000}}});  // 20,000 seeds 0.1 m apart in 96 m^2
+  c.distributions.push_back({"packed", {{1, 20000}}, {}});  // 20,000 seeds 0.1 m apart in 96 m^2
   Rng rng(1);
   EXPECT_THROW(place_seeds(c, c.distribution("packed"), rng), UserError);
-  c.distributions.push_back({"huge", {{80, 1}}});  // 11.85 m wide
+  c.distributions.push_back({"huge", {{80, 1}}, {}});  // 11.85 m wide
   EXPECT_THROW(place_seeds(c, c.distribution("huge"), rng), UserError);
 }
 
@@ -94,6 +94,69 @@ TEST(SeedLayout, UnknownDistributionNamesTheKnownOnes) {
   } catch (const UserError& e) {
     EXPECT_NE(std::string(e.what()).find("semi-clustered"), std::string::npos);
   }
+}
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+WorldConfig with_poisson(double spread_m) {
+  WorldConfig c;
+  Distribution d;
+  d.name = "poisson";
+  d.poisson = {8, 32, spread_m};
+  c.distributions.push_back(d);
+  return c;
+}
+
+// Mean distance from each seed to its nearest other seed.
+double mean_nearest_neighbour(const std::vector<Vec2>& seeds) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    double best = INFINITY;
+    for (std::size_t j = 0; j < seeds.size(); ++j) {
+      if (i != j) best = std::min(best, distance(seeds[i], seeds[j]));
+    }
+    sum += best;
+  }
+  return sum / static_cast<double>(seeds.size());
+}
+
+TEST(PoissonClusters, KeepTheBoundsTheNestClearanceAndTheSeparation) {
+  const WorldConfig c = with_poisson(0.4);
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    const auto seeds = layout("poisson", seed, c);
+    ASSERT_EQ(seeds.size(), 256u);
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      EXPECT_LE(std::abs(seeds[i].x), c.seed_bound_m);
+      EXPECT_LE(std::abs(seeds[i].y), c.seed_bound_m);
+      EXPECT_GE(seeds[i].norm(), c.nest_clearance_m);
+      for (std::size_t j = i + 1; j < seeds.size(); ++j) {
+        ASSERT_GE(distance(seeds[i], seeds[j]), c.seed_separation_m - 1e-12);
+      }
+    }
+  }
+  EXPECT_EQ(layout("poisson", 3, c), layout("poisson", 3, c));
+}
+
+// The spread sets how clustered the layout is: a tight spread packs the seeds as closely as the
+// separation allows, a wide one approaches the random layout.
+TEST(PoissonClusters, TheSpreadSetsHowClusteredTheyAre) {
+  const double tight = mean_nearest_neighbour(layout("poisson", 5, with_poisson(0.15)));
+  const double wide = mean_nearest_neighbour(layout("poisson", 5, with_poisson(3.0)));
+  const double random = mean_nearest_neighbour(layout("random", 5));
+  EXPECT_LT(tight, 0.2);
+  EXPECT_LT(tight, 0.5 * wide);
+  EXPECT_GT(wide, 0.5 * random);
+}
+
+TEST(PoissonClusters, AnImpossibleLayoutIsAnErrorNotALoop) {
+  WorldConfig c = with_poisson(0.0);  // every seed on its centre: the second one cannot fit
+  c.placement_attempts = 100;
+  Rng rng(1);
+  EXPECT_THROW(place_seeds(c, c.distribution("poisson"), rng), UserError);
 }
 
 }  // namespace

@@ -159,5 +159,24 @@ TEST(Cli, AWorldConfigChangesTheWorld) {
   EXPECT_EQ(j["ticks"], 30 * 16);
 }
 
+TEST(Cli, APoissonClusterDistributionAndErrorModelsComeFromTheWorldFile) {
+  const auto cfg = temp_file("poisson.toml",
+                             "[world]\nduration_s = 30\ndetection_miss = 0.5\n"
+                             "[[world.distributions]]\nname = \"scatter\"\npoisson_centres = 5\n"
+                             "poisson_seeds_per_centre = 20\npoisson_spread_m = 0.3\n");
+  const auto r = run_forage("run -d scatter -n 2 --json --config " + cfg);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["seeds_total"], 100);
+  EXPECT_EQ(j["world_rules"]["errors"]["detection_miss"], 0.5);
+  EXPECT_EQ(j["world_rules"]["errors"]["wheel_noise"], 0.0);
+  const auto bad = temp_file("poisson-bad.toml",
+                             "[world]\n[[world.distributions]]\nname = \"scatter\"\n"
+                             "poisson_centres = 5\n");
+  expect_user_error("run -d scatter --config " + bad, "poisson_seeds_per_centre: missing");
+  const auto noisy = temp_file("noisy.toml", "[world]\nwheel_noise = -1\n");
+  expect_user_error("run --config " + noisy, "wheel_noise");
+}
+
 }  // namespace
 }  // namespace forage

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -189,6 +190,43 @@ TEST(ExperimentFiles, AControllerEvaluatedTwiceUnderOneLabelIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("a second time"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace forage
+
+namespace forage {
+namespace {
+
+// Experiments 4 and 5 at the smoke scale: every condition evaluated, its world rules in the
+// manifest, and the scripts that read the results accept them.
+TEST(BeyondThePaper, Experiment4EvaluatesEveryErrorLevel) {
+  const fs::path out = scratch("experiment4-" + std::to_string(::getpid()));
+  ASSERT_EQ(run("experiment4.toml", out), ExperimentOutcome::finished);
+  // "none": 5 controllers; position noise: 4 levels x 5 (with the re-tuned CPFA); the other
+  // five models: 4 levels x 4; each at 2 sizes, 1 trial.
+  EXPECT_EQ(read_csv(out / "trials.csv").size(), 1u + (5 + 4 * 5 + 5 * 4 * 4) * 2);
+  const auto manifest = nlohmann::json::parse(read_file(out / "manifest.json"));
+  EXPECT_EQ(manifest["world_rules"]["errors"]["detection_miss"], 0.0);
+  EXPECT_EQ(manifest["evaluation_world_rules"]["detection_miss-0.9"]["errors"]["detection_miss"],
+            0.9);
+  EXPECT_FALSE(manifest["evaluation_world_rules"].contains("none"));
+  const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/robustness.py ";
+  EXPECT_EQ(std::system((script + out.string() + " >/dev/null").c_str()), 0);
+  EXPECT_TRUE(fs::exists(out / "robustness.md"));
+  fs::remove_all(out);
+}
+
+TEST(BeyondThePaper, Experiment5EvaluatesEveryNewCondition) {
+  const fs::path out = scratch("experiment5-" + std::to_string(::getpid()));
+  ASSERT_EQ(run("experiment5.toml", out), ExperimentOutcome::finished);
+  // 4 controllers: 3 training distributions, poisson, 3 seed counts at 2 sizes; the 20 m arena.
+  EXPECT_EQ(read_csv(out / "trials.csv").size(), 1u + 4 * ((3 + 1 + 3) * 2 + 1));
+  const auto manifest = nlohmann::json::parse(read_file(out / "manifest.json"));
+  EXPECT_EQ(manifest["evaluation_world_rules"].size(), 1u);  // the 20 m arena's
+  const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/generalisation.py ";
+  EXPECT_EQ(std::system((script + out.string() + " >/dev/null").c_str()), 0);
+  fs::remove_all(out);
 }
 
 }  // namespace

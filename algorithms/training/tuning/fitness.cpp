@@ -14,7 +14,7 @@ std::vector<double> ParameterFitness::evaluate(std::span<const Candidate> candid
   std::vector<std::string> payloads;
   for (const Candidate& c : candidates) {
     TrialsRequest request{space_->algorithm, genes_to_settings(*space_, c.genes), e.robots,
-                          e.physics, {}};
+                          e.physics, {}, {}};
     // One trial a payload: the threads (and ranks) share a candidate's trials.
     for (uint64_t seed : c.trial_seeds) {
       request.trials = {{seed, e.distribution}};
