@@ -4,9 +4,11 @@
     python3 results/robustness.py results/experiment4 [--out results/experiment4/robustness.md]
 
 Reads DIR/summary.csv. For each error model and swarm size, each controller's percent collected
-without errors and at every level, and the share it keeps at the most severe level (collected
-there / collected without errors). The controller that keeps the largest share degrades most
-gracefully; a share is given with its 95 % confidence interval (delta method on the two means).
+without errors and at every level (as plotted: failures per robot-hour for robot failure), and
+the share it keeps at the most severe level (collected there / collected without errors), with
+its 95 % confidence interval (delta method on the two means). Of the controllers the model
+affects at all (a controller that reads no position is untouched by localisation error, by
+design), the one that keeps the largest share degrades most gracefully.
 """
 import argparse
 import csv
@@ -29,9 +31,10 @@ def read_points(directory):
                 continue
             value = (float(r["percent_mean"]), float(r["percent_std"]), int(r["n"]))
             models = list(ERROR_MODELS) if level[0] == "none" else [level[0]]
-            text = "0" if level[0] == "none" else r["label"].rpartition("-")[2]
             for m in models:
-                points.setdefault((m, int(r["robots"]), r["controller"]), {})[text] = value
+                points.setdefault((m, int(r["robots"]), r["controller"]), {})[level[1]] = value
+    # A controller evaluated without errors only (the re-tuned CPFA outside its sweep) has no row.
+    points = {k: v for k, v in points.items() if len(v) > 1}
     if not points:
         raise UserError(f"{path}: no experiment 4 rows (labels 'none' or 'KEY-LEVEL')")
     return points
@@ -57,22 +60,25 @@ def report(points):
             rows = {c: points[(m, n, c)] for c in ERROR_SERIES if (m, n, c) in points}
             if not rows:
                 continue
-            levels = sorted({lv for v in rows.values() for lv in v}, key=float)
+            levels = sorted({lv for v in rows.values() for lv in v})
+            names = [f"{lv:g}" for lv in levels]
             lines.append(f"## {title} ({axis}), {n} robots")
             lines.append("")
-            lines.append("| controller | " + " | ".join(levels) + " | kept at " + levels[-1] + " |")
+            lines.append("| controller | " + " | ".join(names) + " | kept at " + names[-1] + " |")
             lines.append("|---" * (len(levels) + 2) + "|")
             best = None
             for c, v in rows.items():
                 cells = [f"{v[lv][0]:.1f} ± {v[lv][1]:.1f}" if lv in v else "" for lv in levels]
-                share, ci = kept_share(v["0"], v[levels[-1]]) if "0" in v and levels[-1] in v else (float("nan"),) * 2
+                share, ci = kept_share(v[0.0], v[levels[-1]]) if 0.0 in v and levels[-1] in v else (float("nan"),) * 2
                 cells.append(f"{share:.2f} ± {ci:.2f}" if share == share else "")
                 lines.append(f"| {ERROR_SERIES[c][0]} | " + " | ".join(cells) + " |")
-                if share == share and (best is None or share > best[1]):
+                affected = len({x[0] for x in v.values()}) > 1
+                if affected and share == share and (best is None or share > best[1]):
                     best = (ERROR_SERIES[c][0], share)
             if best:
                 lines.append("")
-                lines.append(f"Keeps the most at the most severe level: **{best[0]}** ({best[1]:.2f}).")
+                lines.append(f"Of the controllers it affects, keeps the most at the most severe level: "
+                             f"**{best[0]}** ({best[1]:.2f}).")
             lines.append("")
     return "\n".join(lines)
 
