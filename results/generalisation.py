@@ -13,7 +13,7 @@ import csv
 import os
 
 from plot import ERROR_SERIES, GENERALISATION_LABELS
-from script_support import UserError, run_main, write_atomically
+from script_support import UserError, run_main, write_text_atomically
 
 
 def read_points(directory):
@@ -63,16 +63,7 @@ def main():
     p.add_argument("dir")
     p.add_argument("--out")
     a = p.parse_args()
-    text = report(read_points(a.dir))
-    out = a.out or os.path.join(a.dir, "generalisation.md")
-
-    def write(path):
-        with open(path, "w") as f:
-            f.write(text + "\n")
-
-    write_atomically(out, write)
-    print(out)
-
+    write_text_atomically(a.out or os.path.join(a.dir, "generalisation.md"), report(read_points(a.dir)))
 
 if __name__ == "__main__":
     run_main(main)

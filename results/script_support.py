@@ -35,3 +35,13 @@ def write_atomically(path, write):
         if os.path.exists(temp):
             os.unlink(temp)
         raise
+
+
+def write_text_atomically(path, text):
+    """`text` (a report) to `path`, atomically; prints the path."""
+    def write(temp):
+        with open(temp, "w") as f:
+            f.write(text + "\n")
+
+    write_atomically(path, write)
+    print(path)

@@ -13,6 +13,18 @@ std::vector<Vec2> layout(const std::string& name, uint64_t seed, const WorldConf
   return place_seeds(c, c.distribution(name), rng);
 }
 
+// Every seed inside the bound, clear of the nest and at least the separation from every other.
+void expect_valid_layout(const std::vector<Vec2>& seeds, const WorldConfig& c) {
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    EXPECT_LE(std::abs(seeds[i].x), c.seed_bound_m);
+    EXPECT_LE(std::abs(seeds[i].y), c.seed_bound_m);
+    EXPECT_GE(seeds[i].norm(), c.nest_clearance_m);
+    for (std::size_t j = i + 1; j < seeds.size(); ++j) {
+      ASSERT_GE(distance(seeds[i], seeds[j]), c.seed_separation_m - 1e-12);
+    }
+  }
+}
+
 class EveryDistribution : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryDistribution, Has256SeedsInsideBoundsClearOfNestAndEachOther) {
@@ -20,14 +32,7 @@ TEST_P(EveryDistribution, Has256SeedsInsideBoundsClearOfNestAndEachOther) {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const auto seeds = layout(GetParam(), seed);
     ASSERT_EQ(seeds.size(), 256u);
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      EXPECT_LE(std::abs(seeds[i].x), c.seed_bound_m);
-      EXPECT_LE(std::abs(seeds[i].y), c.seed_bound_m);
-      EXPECT_GE(seeds[i].norm(), c.nest_clearance_m);
-      for (std::size_t j = i + 1; j < seeds.size(); ++j) {
-        ASSERT_GE(distance(seeds[i], seeds[j]), c.seed_separation_m - 1e-12);
-      }
-    }
+    expect_valid_layout(seeds, c);
   }
 }
 
@@ -96,12 +101,6 @@ TEST(SeedLayout, UnknownDistributionNamesTheKnownOnes) {
   }
 }
 
-}  // namespace
-}  // namespace forage
-
-namespace forage {
-namespace {
-
 WorldConfig with_poisson(double spread_m) {
   WorldConfig c;
   Distribution d;
@@ -129,14 +128,7 @@ TEST(PoissonClusters, KeepTheBoundsTheNestClearanceAndTheSeparation) {
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     const auto seeds = layout("poisson", seed, c);
     ASSERT_EQ(seeds.size(), 256u);
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      EXPECT_LE(std::abs(seeds[i].x), c.seed_bound_m);
-      EXPECT_LE(std::abs(seeds[i].y), c.seed_bound_m);
-      EXPECT_GE(seeds[i].norm(), c.nest_clearance_m);
-      for (std::size_t j = i + 1; j < seeds.size(); ++j) {
-        ASSERT_GE(distance(seeds[i], seeds[j]), c.seed_separation_m - 1e-12);
-      }
-    }
+    expect_valid_layout(seeds, c);
   }
   EXPECT_EQ(layout("poisson", 3, c), layout("poisson", 3, c));
 }

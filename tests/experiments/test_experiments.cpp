@@ -192,12 +192,6 @@ TEST(ExperimentFiles, AControllerEvaluatedTwiceUnderOneLabelIsAClearError) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-}  // namespace
-}  // namespace forage
-
-namespace forage {
-namespace {
-
 // Experiments 4 and 5 at the smoke scale: every condition evaluated, its world rules in the
 // manifest, and the scripts that read the results accept them.
 TEST(BeyondThePaper, Experiment4EvaluatesEveryErrorLevel) {
