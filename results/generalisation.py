@@ -8,26 +8,20 @@ its share of what it collects on the semi-clustered distribution at the same swa
 training distribution of CPFA and Levy, one of the general NeatFA's three); the 60-robot
 20 x 20 m arena is compared with semi-clustered at 30 robots, the nearest size evaluated.
 """
-import argparse
-import csv
 import os
 
-from plot import ERROR_SERIES, GENERALISATION_LABELS
-from script_support import UserError, run_main, write_text_atomically
+from plot import ERROR_SERIES, GENERALISATION_LABELS, generalisation_points, read_rows
+from script_support import UserError, report_main, run_main
 
 
 def read_points(directory):
-    path = os.path.join(directory, "summary.csv")
-    if not os.path.exists(path):
-        raise UserError(f"{path}: no such file (run experiment 5 first)")
-    points = {}  # (robots, label, distribution) -> {controller: (mean, sd)}
-    with open(path, newline="") as f:
-        for r in csv.DictReader(f):
-            if r["label"] in GENERALISATION_LABELS and r["controller"] in ERROR_SERIES:
-                key = (int(r["robots"]), r["label"], r["evaluated_on"])
-                points.setdefault(key, {})[r["controller"]] = (float(r["percent_mean"]), float(r["percent_std"]))
+    """(robots, label, distribution) -> {controller: (mean, sd)} from DIR/summary.csv."""
+    if not os.path.exists(os.path.join(directory, "summary.csv")):
+        raise UserError(f"{directory}/summary.csv: no such file (run experiment 5 first)")
+    points = {k: {c: (r["percent_mean"], r["percent_std"]) for c, r in v.items()}
+              for k, v in generalisation_points(read_rows([directory])).items()}
     if not points:
-        raise UserError(f"{path}: no experiment 5 rows (labels {', '.join(GENERALISATION_LABELS)})")
+        raise UserError(f"{directory}/summary.csv: no experiment 5 rows (labels {', '.join(GENERALISATION_LABELS)})")
     return points
 
 
@@ -59,11 +53,8 @@ def report(points):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("dir")
-    p.add_argument("--out")
-    a = p.parse_args()
-    write_text_atomically(a.out or os.path.join(a.dir, "generalisation.md"), report(read_points(a.dir)))
+    report_main(__doc__, "generalisation.md", read_points, report)
+
 
 if __name__ == "__main__":
     run_main(main)

@@ -221,21 +221,31 @@ def error_level(label):
     return None
 
 
-def figure9(rows, out):
-    points = {}  # (model, robots, controller) -> {level: (mean, half width of the 95 % CI)}
-    sizes, models = set(), [m for m in ERROR_MODELS]
+def error_points(rows):
+    """Experiment 4's rows by (model, robots, controller) -> {level: row}; the error-free rows are
+    level 0 of every model. Series of one point (a controller evaluated without errors alone)
+    are left out."""
+    points = {}
     for r in rows:
         level = error_level(r["label"])
         if level is None or r["controller"] not in ERROR_SERIES:
             continue
-        ci = 1.96 * r["percent_std"] / math.sqrt(max(r["n"], 1))
-        keys = models if level[0] == "none" else [level[0]]
-        for m in keys:
-            points.setdefault((m, r["robots"], r["controller"]), {})[level[1]] = (r["percent_mean"], ci)
-        sizes.add(r["robots"])
-    points = {k: v for k, v in points.items() if len(v) >= 2}
+        for m in ERROR_MODELS if level[0] == "none" else [level[0]]:
+            points.setdefault((m, r["robots"], r["controller"]), {})[level[1]] = r
+    return {k: v for k, v in points.items() if len(v) >= 2}
+
+
+def ci95(r):
+    """Half width of the 95 % confidence interval of a summary row's mean percent."""
+    return 1.96 * r["percent_std"] / math.sqrt(max(r["n"], 1))
+
+
+def figure9(rows, out):
+    points = error_points(rows)
     if not points:
         return
+    models = list(ERROR_MODELS)
+    sizes = {k[1] for k in points}
     sizes = sorted(sizes)
     fig, axes = plt.subplots(len(sizes), len(models), figsize=(3.2 * len(models), 3.0 * len(sizes)),
                              squeeze=False, sharey="row")
@@ -247,8 +257,8 @@ def figure9(rows, out):
                 if not pts:
                     continue
                 xs = [p[0] for p in pts]
-                mean = [p[1][0] for p in pts]
-                half = [p[1][1] for p in pts]
+                mean = [p[1]["percent_mean"] for p in pts]
+                half = [ci95(p[1]) for p in pts]
                 ax.plot(xs, mean, style, marker="o", markersize=3, color=colour, label=label)
                 ax.fill_between(xs, [a - h for a, h in zip(mean, half)], [a + h for a, h in zip(mean, half)],
                                 color=colour, alpha=0.15)
@@ -269,14 +279,19 @@ def figure9(rows, out):
 GENERALISATION_LABELS = ["training", "poisson", "seeds", "arena-20m"]
 
 
-def figure10(rows, out):
-    bars = {}  # robots -> {(label, distribution): {controller: (mean, ci)}}
+def generalisation_points(rows):
+    """Experiment 5's rows by (robots, label, distribution) -> {controller: row}."""
+    points = {}
     for r in rows:
-        if r["label"] not in GENERALISATION_LABELS or r["controller"] not in ERROR_SERIES:
-            continue
-        ci = 1.96 * r["percent_std"] / math.sqrt(max(r["n"], 1))
-        bars.setdefault(r["robots"], {}).setdefault((r["label"], r["evaluated_on"]), {})[r["controller"]] = (
-            r["percent_mean"], ci)
+        if r["label"] in GENERALISATION_LABELS and r["controller"] in ERROR_SERIES:
+            points.setdefault((r["robots"], r["label"], r["evaluated_on"]), {})[r["controller"]] = r
+    return points
+
+
+def figure10(rows, out):
+    bars = {}  # robots -> {(label, distribution): {controller: row}}
+    for (n, label, distribution), by_controller in generalisation_points(rows).items():
+        bars.setdefault(n, {})[(label, distribution)] = by_controller
     if not bars:
         return
     sizes = sorted(bars)
@@ -289,10 +304,10 @@ def figure10(rows, out):
         width = 0.8 / len(controllers)
         for i, c in enumerate(controllers):
             xs = [j + (i - (len(controllers) - 1) / 2) * width for j in range(len(conditions))]
-            vals = [bars[n][k].get(c, (0.0, 0.0)) for k in conditions]
+            vals = [bars[n][k].get(c) for k in conditions]
             label, colour, _ = ERROR_SERIES[c]
-            ax.bar(xs, [v[0] for v in vals], width, yerr=[v[1] for v in vals], capsize=2, color=colour,
-                   label=label)
+            ax.bar(xs, [v["percent_mean"] if v else 0.0 for v in vals], width,
+                   yerr=[ci95(v) if v else 0.0 for v in vals], capsize=2, color=colour, label=label)
         ax.set_xticks(range(len(conditions)), [k[1] for k in conditions], rotation=30, ha="right", fontsize=7)
         ax.set_title(f"{n} robots", fontsize=9)
         ax.grid(axis="y", alpha=0.3)

@@ -10,33 +10,21 @@ its 95 % confidence interval (delta method on the two means). Of the controllers
 affects at all (a controller that reads no position is untouched by localisation error, by
 design), the one that keeps the largest share degrades most gracefully.
 """
-import argparse
-import csv
 import math
 import os
 
-from plot import ERROR_MODELS, ERROR_SERIES, error_level
-from script_support import UserError, run_main, write_text_atomically
+from plot import ERROR_MODELS, ERROR_SERIES, error_points, read_rows
+from script_support import UserError, report_main, run_main
 
 
 def read_points(directory):
-    path = os.path.join(directory, "summary.csv")
-    if not os.path.exists(path):
-        raise UserError(f"{path}: no such file (run experiment 4 first)")
-    points = {}  # (model, robots, controller) -> {level text: (mean, sd, n)}
-    with open(path, newline="") as f:
-        for r in csv.DictReader(f):
-            level = error_level(r["label"])
-            if level is None or r["controller"] not in ERROR_SERIES:
-                continue
-            value = (float(r["percent_mean"]), float(r["percent_std"]), int(r["n"]))
-            models = list(ERROR_MODELS) if level[0] == "none" else [level[0]]
-            for m in models:
-                points.setdefault((m, int(r["robots"]), r["controller"]), {})[level[1]] = value
-    # A controller evaluated without errors only (the re-tuned CPFA outside its sweep) has no row.
-    points = {k: v for k, v in points.items() if len(v) > 1}
+    """(model, robots, controller) -> {level: (mean, sd, n)} from DIR/summary.csv."""
+    if not os.path.exists(os.path.join(directory, "summary.csv")):
+        raise UserError(f"{directory}/summary.csv: no such file (run experiment 4 first)")
+    points = {k: {level: (r["percent_mean"], r["percent_std"], r["n"]) for level, r in v.items()}
+              for k, v in error_points(read_rows([directory])).items()}
     if not points:
-        raise UserError(f"{path}: no experiment 4 rows (labels 'none' or 'KEY-LEVEL')")
+        raise UserError(f"{directory}/summary.csv: no experiment 4 rows (labels 'none' or 'KEY-LEVEL')")
     return points
 
 
@@ -84,11 +72,8 @@ def report(points):
 
 
 def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("dir")
-    p.add_argument("--out")
-    a = p.parse_args()
-    write_text_atomically(a.out or os.path.join(a.dir, "robustness.md"), report(read_points(a.dir)))
+    report_main(__doc__, "robustness.md", read_points, report)
+
 
 if __name__ == "__main__":
     run_main(main)

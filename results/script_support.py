@@ -1,4 +1,5 @@
 """What the scripts in results/ share: errors in the project's format and atomic output."""
+import argparse
 import os
 import sys
 import tempfile
@@ -37,11 +38,20 @@ def write_atomically(path, write):
         raise
 
 
-def write_text_atomically(path, text):
-    """`text` (a report) to `path`, atomically; prints the path."""
+
+def report_main(doc, default_name, read, report):
+    """The command line of a report script, `SCRIPT DIR [--out FILE]`: read(DIR) gives what
+    report() turns into markdown, written atomically to FILE (default DIR/default_name)."""
+    p = argparse.ArgumentParser(description=doc.splitlines()[0])
+    p.add_argument("dir")
+    p.add_argument("--out")
+    a = p.parse_args()
+    text = report(read(a.dir))
+    out = a.out or os.path.join(a.dir, default_name)
+
     def write(temp):
         with open(temp, "w") as f:
             f.write(text + "\n")
 
-    write_atomically(path, write)
-    print(path)
+    write_atomically(out, write)
+    print(out)

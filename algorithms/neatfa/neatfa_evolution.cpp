@@ -1,8 +1,6 @@
 #include "algorithms/neatfa/neatfa_evolution.hpp"
 
-#include <cstdio>
 #include <limits>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,8 +1,5 @@
 #include "algorithms/training/tuning/tuning_output.hpp"
 
-#include <cstdio>
-#include <sstream>
-
 #include <fmt/format.h>
 
 #include "algorithms/training/timing_csv.hpp"
