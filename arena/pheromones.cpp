@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace forage {
 
 PheromoneField::PheromoneField(double arena_half_m, double decay_per_s, double min_weight,
                                int ticks_per_second)
     : grid_(arena_half_m, 0.1, 512),
-      newest_in_cell_(grid_.cell_count(), -1),
+      cells_(grid_.cell_count()),
       live_cells_(grid_.dim()),
       decay_per_tick_(decay_per_s / ticks_per_second) {
   if (decay_per_s > 0) {
@@ -19,16 +20,18 @@ PheromoneField::PheromoneField(double arena_half_m, double decay_per_s, double m
 }
 
 void PheromoneField::lay(Vec2 position, int64_t tick) {
-  enqueue(position, tick, tick);
-}
-
-void PheromoneField::enqueue(Vec2 position, int64_t birth_tick, int64_t queued_tick) {
   const int cx = grid_.coord(position.x), cy = grid_.coord(position.y);
   const int cell = cy * grid_.dim() + cx;
-  const int64_t serial = laid_total();
-  markers_.push_back({position, birth_tick, queued_tick, newest_in_cell_[cell], cell});
-  newest_in_cell_[cell] = serial;
+  cells_[cell].push_back({position, tick, laid_total()});
+  markers_.push_back({position, tick, tick, cell});
   live_cells_.set(cx, cy);
+}
+
+PheromoneField::CellEntry& PheromoneField::entry_of(const Marker& m, int64_t serial) {
+  for (CellEntry& e : cells_[m.cell]) {
+    if (e.serial == serial) return e;
+  }
+  throw std::logic_error("PheromoneField: a queued marker is missing from its cell");
 }
 
 void PheromoneField::expire(int64_t tick) {
@@ -39,13 +42,22 @@ void PheromoneField::expire(int64_t tick) {
   while (first_live_ < markers_.size() &&
          tick - markers_[first_live_].queued_tick >= lifetime_ticks_) {
     const Marker& m = markers_[first_live_];
-    if (tick - m.birth_tick < lifetime_ticks_) requeue_.push_back(m);  // refreshed since
-    if (newest_in_cell_[m.cell] == base_serial_ + static_cast<int64_t>(first_live_)) {
-      live_cells_.clear(m.cell % grid_.dim(), m.cell / grid_.dim());  // its newest marker is gone
+    CellEntry& e = entry_of(m, base_serial_ + static_cast<int64_t>(first_live_));
+    if (tick - m.birth_tick < lifetime_ticks_) {
+      // Refreshed since: queued again below, under the serial it gets there.
+      e.serial = laid_total() + static_cast<int64_t>(requeue_.size());
+      requeue_.push_back(m);
+    } else {
+      std::vector<CellEntry>& run = cells_[m.cell];
+      e = run.back();
+      run.pop_back();
+      if (run.empty()) live_cells_.clear(m.cell % grid_.dim(), m.cell / grid_.dim());
     }
     ++first_live_;
   }
-  for (const Marker& m : requeue_) enqueue(m.position, m.birth_tick, tick);
+  for (const Marker& m : requeue_) {
+    markers_.push_back({m.position, m.birth_tick, tick, m.cell});
+  }
   if (first_live_ >= 1024 && 2 * first_live_ >= markers_.size()) {
     markers_.erase(markers_.begin(), markers_.begin() + static_cast<std::ptrdiff_t>(first_live_));
     base_serial_ += static_cast<int64_t>(first_live_);
@@ -56,18 +68,17 @@ void PheromoneField::expire(int64_t tick) {
 int PheromoneField::refresh_within(Vec2 p, double radius, int64_t tick) {
   if (size() == 0) return 0;
   const double r2 = radius * radius;
-  const int64_t oldest_live = base_serial_ + static_cast<int64_t>(first_live_);
   int refreshed = 0;
-  live_cells_.find_set(grid_.cells_near(p, radius), [&](int cell) {
-    for (int64_t s = newest_in_cell_[cell]; s >= oldest_live;) {
-      Marker& m = at_serial(s);
-      if (alive(m) && distance2(m.position, p) <= r2) {
-        refreshed += m.birth_tick != tick;
-        m.birth_tick = tick;
+  live_cells_.for_each_set(grid_.cells_near(p, radius), [&](int cell) {
+    for (CellEntry& e : cells_[cell]) {
+      if (alive(e) && distance2(e.position, p) <= r2) {
+        if (e.birth_tick != tick) {
+          ++refreshed;
+          e.birth_tick = tick;
+          at_serial(e.serial).birth_tick = tick;
+        }
       }
-      s = m.older_in_cell;
     }
-    return false;  // visit every cell
   });
   return refreshed;
 }
@@ -80,18 +91,16 @@ bool PheromoneField::any_within(Vec2 p, double radius, int64_t* hint) const {
   if (size() == 0) return false;
   const double r2 = radius * radius;
   const int64_t oldest_live = base_serial_ + static_cast<int64_t>(first_live_);
-  auto near = [&](int64_t s) {
-    const Marker& m = at_serial(s);
-    return distance2(m.position, p) <= r2 && alive(m);
-  };
-  if (hint && *hint >= oldest_live && near(*hint)) return true;
+  if (hint && *hint >= oldest_live && *hint < laid_total()) {
+    const Marker& m = at_serial(*hint);
+    if (distance2(m.position, p) <= r2 && alive(m)) return true;
+  }
   return live_cells_.find_set(grid_.cells_near(p, radius), [&](int cell) {
-    for (int64_t s = newest_in_cell_[cell]; s >= oldest_live;) {
-      if (near(s)) {
-        if (hint) *hint = s;
+    for (const CellEntry& e : cells_[cell]) {
+      if (distance2(e.position, p) <= r2 && alive(e)) {
+        if (hint) *hint = e.serial;
         return true;
       }
-      s = at_serial(s).older_in_cell;
     }
     return false;
   });

@@ -1,10 +1,12 @@
 #pragma once
 // The pheromone field (SPEC 1): point markers whose weight decays as exp(-lambda * age) and
 // which vanish once the weight falls to the minimum. All markers of a field share one decay
-// rate, so they expire in the order they were laid: the field is a queue, and each grid cell
-// links its markers newest first, so a look-up stops at the first expired one. A cell whose
-// newest marker expires is empty, and look-ups skip it. Reinforcement keeps that order cheaply:
-// a refresh only resets the marker's birth tick; when the marker reaches the front of the queue
+// rate, so they expire in the order they were laid: the field is a queue (serials, traces,
+// expiry). Look-ups read a second copy of each live marker kept with its grid cell's others
+// (position, birth, serial): a query touches a few short contiguous runs instead of chasing a
+// linked list through the queue, whose markers are scattered over megabytes (the look-ups were
+// half of a NeatFA step, waiting on memory). Reinforcement keeps the queue order cheaply: a
+// refresh only resets the marker's birth tick; when the marker reaches the front of the queue
 // at the end of the life it was queued with, it is queued again (under a new serial, queued at
 // that tick) with the birth of its last refresh instead of expiring. A marker refreshed every
 // tick so costs one requeue per lifetime. A requeued marker can die (by its birth) before it
@@ -53,18 +55,24 @@ class PheromoneField {
   struct Marker {
     Vec2 position;
     int64_t birth_tick;
-    int64_t queued_tick;    // its birth when it was queued: queue order is by this
-    int64_t older_in_cell;  // serial of the next older marker in the same cell, or -1
+    int64_t queued_tick;  // its birth when it was queued: queue order is by this
     int cell;
   };
-  void enqueue(Vec2 position, int64_t birth_tick, int64_t queued_tick);
+  // A live marker's copy in its cell's run, for look-ups.
+  struct CellEntry {
+    Vec2 position;
+    int64_t birth_tick;
+    int64_t serial;
+  };
   bool alive(const Marker& m) const { return now_ - m.birth_tick < lifetime_ticks_; }
+  bool alive(const CellEntry& e) const { return now_ - e.birth_tick < lifetime_ticks_; }
   Marker& at_serial(int64_t s) { return markers_[static_cast<std::size_t>(s - base_serial_)]; }
   const Marker& at_serial(int64_t s) const {
     return markers_[static_cast<std::size_t>(s - base_serial_)];
   }
+  CellEntry& entry_of(const Marker& m, int64_t serial);
   GridGeometry grid_;
-  std::vector<int64_t> newest_in_cell_;
+  std::vector<std::vector<CellEntry>> cells_;  // the live markers of each cell, in no order
   CellBits live_cells_;  // cells holding a live marker: look-ups skip the others
   // A queue in a vector (a deque's indexing is slow on the look-up path): expired markers
   // before first_live_ are dropped in bulk once they are half the vector.
