@@ -66,6 +66,14 @@ TEST(CpfaCli, EvolveWritesGenerationsAndALoadableBestSet) {
   const Outcome again = forage(args);
   EXPECT_EQ(again.status, 2);
   EXPECT_NE(again.output.find("already holds a tuning run"), std::string::npos) << again.output;
+  // One killed between its first row and its first checkpoint holds nothing to continue: it
+  // starts again and writes the same files.
+  fs::remove(dir / "out" / "checkpoint.json");
+  const std::string first_row = csv.substr(0, csv.find('\n', csv.find('\n') + 1) + 1);
+  std::ofstream(dir / "out" / "generations.csv", std::ios::trunc) << first_row;
+  const Outcome restart = forage(args);
+  ASSERT_EQ(restart.status, 0) << restart.output;
+  EXPECT_EQ(read_file(dir / "out" / "generations.csv"), csv);
 }
 
 }  // namespace

@@ -92,13 +92,11 @@ TuningOutput::TuningOutput(fs::path dir, const ParameterSpace& space, const Tuni
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) fail("--out {}: cannot create the folder: {}", dir_.string(), ec.message());
-  // A generations.csv with its header alone is a run stopped before its first row: it starts
-  // again. Anything more is a run, never overwritten.
+  // A run is its checkpoint. Without one the folder holds a run stopped before its first
+  // checkpoint (its first row may be written already: the checkpoint comes last), which starts
+  // again and writes the same rows; a run with a checkpoint is never overwritten.
   const fs::path generations = dir_ / "generations.csv";
-  const bool started =
-      fs::exists(dir_ / "checkpoint.json") ||
-      (fs::exists(generations) && read_file(generations) != std::string(kGenerationsHeader) + "\n");
-  if (started) {
+  if (fs::exists(dir_ / "checkpoint.json")) {
     fail(
         "--out {}: already holds a tuning run; pass --resume to continue it, or choose another "
         "folder",
