@@ -2,6 +2,7 @@ add_library(forage_common
   atomic_file.cpp
   json_fields.cpp
   evaluation.cpp
+  hypothesis_tests.cpp
   interrupt.cpp
   line_file.cpp
   mpi_launch.cpp

@@ -1,7 +1,7 @@
 # The experiment runner (experiments/runner) and the command line: each subcommand lives in its
 # own cli/cmd_*.cpp and is listed in cli/commands.cpp.
 add_library(forage_experiments runner/experiment_spec.cpp runner/experiment_inputs.cpp
-  runner/experiment_runner.cpp)
+  runner/experiment_runner.cpp runner/trial_statistics.cpp)
 target_include_directories(forage_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forage_experiments PUBLIC forage_algorithms forage_arena_io forage_common
   nlohmann_json::nlohmann_json)

@@ -49,6 +49,7 @@ int run_command_line(int argc, char** argv) {
   add_experiment_command(app);
   add_plot_command(app);
   add_view_command(app);
+  add_stats_command(app);
   // CLI11 would only say "a subcommand is required" for a mistyped one.
   std::vector<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());

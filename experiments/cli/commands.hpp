@@ -14,6 +14,7 @@ void add_evolve_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_plot_command(CLI::App& app);
 void add_view_command(CLI::App& app);
+void add_stats_command(CLI::App& app);
 
 // Parses and runs a command line; returns the process exit status (2 for bad input).
 int run_command_line(int argc, char** argv);

@@ -1,4 +1,5 @@
 #include "experiments/runner/experiment_runner.hpp"
+#include "experiments/runner/trial_statistics.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -264,39 +265,6 @@ void check_evaluation_file(const fs::path& path, int rows) {
   }
 }
 
-std::string summary_csv(const std::string& trials_csv) {
-  // Group key: label..robots (columns 1-7); values: percent (11), fitness (12), fitness% (13).
-  struct Acc {
-    std::vector<double> percent, fitness, fpercent;
-  };
-  std::vector<std::string> order;
-  std::map<std::string, Acc> groups;
-  std::istringstream in(trials_csv);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = split_csv_row(line);
-    if (f.size() != 14) continue;
-    const std::string key = join({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]}, ",");
-    if (!groups.contains(key)) order.push_back(key);
-    auto& a = groups[key];
-    a.percent.push_back(std::stod(f[11]));
-    a.fitness.push_back(std::stod(f[12]));
-    a.fpercent.push_back(std::stod(f[13]));
-  }
-  std::string out =
-      "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,n,"
-      "percent_mean,percent_std,fitness_mean,fitness_std,fitness_percent_mean,fitness_percent_"
-      "std\n";
-  for (const auto& key : order) {
-    const auto& a = groups[key];
-    const Summary p = summarize(a.percent), f = summarize(a.fitness), q = summarize(a.fpercent);
-    out += fmt::format("{},{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{:.4f}\n", key, p.n, p.mean,
-                       p.stddev, f.mean, f.stddev, q.mean, q.stddev);
-  }
-  return out;
-}
-
 std::string git_commit() {
   const std::string cmd =
       std::string("git -C '") + FORAGE_SOURCE_DIR + "' rev-parse HEAD 2>/dev/null";
@@ -499,6 +467,7 @@ void write_results(const ExperimentOptions& o, const ExperimentPlan& plan, order
   for (const Group& g : plan.groups) trials += read_file(g.file);
   write_file_atomically(o.out / "trials.csv", trials);
   write_file_atomically(o.out / "summary.csv", summary_csv(trials));
+  write_file_atomically(o.out / "statistics.csv", statistics_csv(trials));
   manifest["finished"] = true;
   manifest["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -306,6 +306,29 @@ TEST(HostileInputs, ExperimentResumedWithADamagedEvaluation) {
   expect_all_refused(cases, csv, out, args + " --resume");
 }
 
+TEST(HostileInputs, StatsOfADamagedTrialsCsv) {
+  const fs::path dir = scratch("stats");
+  const fs::path out = dir / "out", file = dir / "experiment.toml";
+  write(file, kExperiment);
+  ASSERT_EQ(
+      run_forage("experiment " + file.string() + " --scale smoke --threads 1 --out " + out.string())
+          .status,
+      0);
+  const std::string trials = slurp(out / "trials.csv");
+  const std::string header = trials.substr(0, trials.find('\n') + 1);
+  const std::string row = trials.substr(header.size(), trials.find('\n', header.size()) + 1 -
+                                                           header.size());
+  const std::vector<Case> cases = {
+      {"a row cut short", header + row.substr(0, row.size() / 2) + "\n", "line 2: 10 fields, expected 14"},
+      {"not a number", header + replace_first(row, ",0.000000,", ",abc,"), "line 2: 'abc'"},
+      {"binary", kBinary, "not an experiment's trials.csv"},
+      {"another header", "a,b,c\n" + row, "not an experiment's trials.csv"},
+  };
+  expect_all_refused(cases, out / "trials.csv", out, "stats " + out.string());
+  fs::remove(out / "trials.csv");
+  testing::expect_user_error("stats " + out.string(), "no trials.csv");
+}
+
 const std::string kTuning = R"([tuner]
 kind = "ga"
 seed = 1

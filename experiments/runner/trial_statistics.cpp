@@ -1,0 +1,155 @@
+#include "experiments/runner/trial_statistics.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "common/error.hpp"
+#include "common/hypothesis_tests.hpp"
+#include "common/stats.hpp"
+#include "experiments/runner/experiment_runner.hpp"
+
+namespace forage {
+namespace {
+
+// trials.csv columns: experiment, label, algorithm, controller, trained_on, trained_robots,
+// evaluated_on, robots (the group), trial, trial_seed, seeds_collected, percent, fitness,
+// fitness_percent.
+enum Column {
+  kExperiment,
+  kLabel,
+  kAlgorithm,
+  kController,
+  kTrainedOn,
+  kTrainedRobots,
+  kEvaluatedOn,
+  kRobots,
+  kGroupColumns,
+  kPercent = 11,
+  kFitness,
+  kFitnessPercent,
+  kColumns
+};
+
+struct TrialGroup {
+  std::vector<std::string> key;  // the first kGroupColumns fields
+  std::vector<double> percent, fitness, fitness_percent;
+};
+
+double number(const std::string& field, int line) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v)) {
+    fail("trials.csv: line {}: '{}' is not a number", line, field);
+  }
+  return v;
+}
+
+// The groups in order of first appearance.
+std::vector<TrialGroup> read_trial_groups(const std::string& trials_csv) {
+  std::vector<TrialGroup> groups;
+  std::map<std::vector<std::string>, std::size_t> index;
+  std::istringstream in(trials_csv);
+  std::string line;
+  std::getline(in, line);  // the header
+  for (int n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = split_csv_row(line);
+    if (f.size() != kColumns)
+      fail("trials.csv: line {}: {} fields, expected {}", n, f.size(), int(kColumns));
+    std::vector<std::string> key(f.begin(), f.begin() + kGroupColumns);
+    const auto [at, added] = index.try_emplace(key, groups.size());
+    if (added) groups.push_back({std::move(key), {}, {}, {}});
+    TrialGroup& g = groups[at->second];
+    g.percent.push_back(number(f[kPercent], n));
+    g.fitness.push_back(number(f[kFitness], n));
+    g.fitness_percent.push_back(number(f[kFitnessPercent], n));
+  }
+  return groups;
+}
+
+std::string joined(const std::vector<std::string>& fields) {
+  return fmt::format("{}", fmt::join(fields, ","));
+}
+
+}  // namespace
+
+std::string summary_csv(const std::string& trials_csv) {
+  std::string out =
+      "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,n,"
+      "percent_mean,percent_std,fitness_mean,fitness_std,fitness_percent_mean,fitness_percent_"
+      "std\n";
+  for (const TrialGroup& g : read_trial_groups(trials_csv)) {
+    const Summary p = summarize(g.percent), f = summarize(g.fitness),
+                  q = summarize(g.fitness_percent);
+    out += fmt::format("{},{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{:.4f}\n", joined(g.key), p.n,
+                       p.mean, p.stddev, f.mean, f.stddev, q.mean, q.stddev);
+  }
+  return out;
+}
+
+std::string statistics_csv(const std::string& trials_csv) {
+  const std::vector<TrialGroup> groups = read_trial_groups(trials_csv);
+  // Pairs of groups evaluated side by side: the same experiment, label, distribution and size.
+  struct Pair {
+    const TrialGroup *a, *b;
+    Interval difference;
+    RankTest test;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    for (std::size_t j = i + 1; j < groups.size(); ++j) {
+      const auto& ka = groups[i].key;
+      const auto& kb = groups[j].key;
+      const bool side_by_side = ka[kExperiment] == kb[kExperiment] && ka[kLabel] == kb[kLabel] &&
+                                ka[kEvaluatedOn] == kb[kEvaluatedOn] && ka[kRobots] == kb[kRobots];
+      if (!side_by_side || groups[i].percent.size() < 2 || groups[j].percent.size() < 2) continue;
+      pairs.push_back({&groups[i], &groups[j],
+                       difference_ci95(groups[i].percent, groups[j].percent),
+                       mann_whitney_u(groups[i].percent, groups[j].percent)});
+    }
+  }
+  // Holm's family: one pair of controllers (by algorithm and training) across the sizes.
+  auto family_of = [](const Pair& p) {
+    const auto& a = p.a->key;
+    const auto& b = p.b->key;
+    return std::vector<std::string>{a[kExperiment], a[kLabel],     a[kEvaluatedOn], a[kAlgorithm],
+                                    a[kTrainedOn],  b[kAlgorithm], b[kTrainedOn]};
+  };
+  std::map<std::vector<std::string>, std::vector<std::size_t>> families;
+  for (std::size_t k = 0; k < pairs.size(); ++k) families[family_of(pairs[k])].push_back(k);
+  std::vector<double> holm(pairs.size(), 1.0);
+  for (const auto& [family, members] : families) {
+    std::vector<double> p;
+    for (const std::size_t k : members) p.push_back(pairs[k].test.p);
+    const std::vector<double> adjusted = holm_adjust(p);
+    for (std::size_t m = 0; m < members.size(); ++m) holm[members[m]] = adjusted[m];
+  }
+
+  std::string out =
+      "experiment,label,evaluated_on,robots,controller_a,trained_on_a,controller_b,"
+      "trained_on_b,n_a,n_b,percent_mean_a,percent_ci95_low_a,percent_ci95_high_a,"
+      "percent_mean_b,percent_ci95_low_b,percent_ci95_high_b,difference,difference_ci95_low,"
+      "difference_ci95_high,mann_whitney_u,p,p_holm,exact\n";
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Pair& p = pairs[k];
+    const auto& a = p.a->key;
+    const auto& b = p.b->key;
+    const Interval ia = mean_ci95(p.a->percent), ib = mean_ci95(p.b->percent);
+    out += fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
+        "{:.4f},{:.1f},{:.6f},{:.6f},{}\n",
+        a[kExperiment], a[kLabel], a[kEvaluatedOn], a[kRobots], a[kController], a[kTrainedOn],
+        b[kController], b[kTrainedOn], p.a->percent.size(), p.b->percent.size(),
+        summarize(p.a->percent).mean, ia.low, ia.high, summarize(p.b->percent).mean, ib.low,
+        ib.high, summarize(p.a->percent).mean - summarize(p.b->percent).mean, p.difference.low,
+        p.difference.high, p.test.u, p.test.p, holm[k], p.test.exact ? "yes" : "no");
+  }
+  return out;
+}
+
+}  // namespace forage
