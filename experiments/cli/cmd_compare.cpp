@@ -45,7 +45,8 @@ void print_table(const std::filesystem::path& summary) {
 }
 
 void compare(const CompareOptions& o) {
-  const ExperimentSpec spec = load_experiment(std::string(FORAGE_SOURCE_DIR) + "/experiments/compare.toml");
+  const ExperimentSpec spec =
+      load_experiment(std::string(FORAGE_SOURCE_DIR) + "/experiments/compare.toml");
   ExperimentOptions options;
   options.scale = o.scale;
   options.out = o.out;
@@ -54,7 +55,10 @@ void compare(const CompareOptions& o) {
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   print_table(options.out / "summary.csv");
-  std::printf("trials: %s/trials.csv, summary: %s/summary.csv\n", o.out.c_str(), o.out.c_str());
+  std::printf(
+      "trials: %s/trials.csv, summary: %s/summary.csv, intervals and rank tests: "
+      "%s/statistics.csv\n",
+      o.out.c_str(), o.out.c_str(), o.out.c_str());
   if (!o.no_plot) {
     plot_results({o.out}, "");
     std::printf("figures: %s/figures/\n", o.out.c_str());
@@ -65,9 +69,11 @@ void compare(const CompareOptions& o) {
 
 void add_compare_command(CLI::App& app) {
   auto opts = std::make_shared<CompareOptions>();
-  CLI::App* c = app.add_subcommand("compare", "Compare CPFA, DDSA and NeatFA in the same arena (the main job)");
+  CLI::App* c = app.add_subcommand(
+      "compare", "Compare CPFA, DDSA and NeatFA in the same arena (the main job)");
   c->add_option("--out", opts->out, "Output folder")->capture_default_str()->check(non_empty());
-  c->add_option("--scale", opts->scale, "standard (10 full trials each) or smoke")->capture_default_str();
+  c->add_option("--scale", opts->scale, "standard (10 full trials each) or smoke")
+      ->capture_default_str();
   add_threads_option(*c, opts->threads);
   c->add_flag("--no-plot", opts->no_plot, "Skip the figures");
   c->callback([opts] { compare(*opts); });
