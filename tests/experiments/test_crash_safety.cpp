@@ -25,7 +25,9 @@ generations = 8
 robots = 4
 distributions = ["semi-clustered"]
 trials = 2
-environments = "fixed"
+environments = "common"
+champion_candidates = 2
+held_out_trials = 2
 final_trials = 2
 [neat]
 population_size = 16
