@@ -8,6 +8,7 @@
 // and cos reduce their argument with a three-part pi / 2, exact for |x| < 2^19 pi / 2.
 #include <bit>
 #include <cmath>  // std::signbit only
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -26,61 +27,44 @@ inline double power_of_two(int64_t k) {
   return std::bit_cast<double>(static_cast<uint64_t>(k + 1023) << 52);
 }
 
+// c[0] z^(N-1) + c[1] z^(N-2) + ... + c[N-1] by Horner's rule: one rounding per step.
+template <std::size_t N>
+inline double horner(double z, const double (&c)[N]) {
+  double p = c[0];
+  for (std::size_t i = 1; i < N; ++i) p = p * z + c[i];
+  return p;
+}
+
 // exp(r) for |r| <= ln 2 / 2: Taylor to degree 13 (the remainder is below 2^-60).
 inline double exp_reduced(double r) {
-  double p = 1.0 / 6227020800.0;  // 1 / 13!
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
+  const double p = horner(
+      r, {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
+          1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5});
   return 1.0 + r * (1.0 + r * p);
 }
 
 // sin(r) and cos(r) for |r| <= pi / 4: Taylor to degree 17 and 18.
 inline double sin_reduced(double r) {
   const double z = r * r;
-  double p = -1.0 / 355687428096000.0;  // -1 / 17!
-  p = p * z + 1.0 / 1307674368000.0;
-  p = p * z - 1.0 / 6227020800.0;
-  p = p * z + 1.0 / 39916800.0;
-  p = p * z - 1.0 / 362880.0;
-  p = p * z + 1.0 / 5040.0;
-  p = p * z - 1.0 / 120.0;
-  p = p * z + 1.0 / 6.0;
+  const double p =
+      horner(z, {-1.0 / 355687428096000.0, 1.0 / 1307674368000.0, -1.0 / 6227020800.0,
+                 1.0 / 39916800.0, -1.0 / 362880.0, 1.0 / 5040.0, -1.0 / 120.0, 1.0 / 6.0});
   return r - r * z * p;
 }
 inline double cos_reduced(double r) {
   const double z = r * r;
-  double p = -1.0 / 6402373705728000.0;  // -1 / 18!
-  p = p * z + 1.0 / 20922789888000.0;
-  p = p * z - 1.0 / 87178291200.0;
-  p = p * z + 1.0 / 479001600.0;
-  p = p * z - 1.0 / 3628800.0;
-  p = p * z + 1.0 / 40320.0;
-  p = p * z - 1.0 / 720.0;
-  p = p * z + 1.0 / 24.0;
+  const double p =
+      horner(z, {-1.0 / 6402373705728000.0, 1.0 / 20922789888000.0, -1.0 / 87178291200.0,
+                 1.0 / 479001600.0, -1.0 / 3628800.0, 1.0 / 40320.0, -1.0 / 720.0, 1.0 / 24.0});
   return 1.0 - (0.5 * z - z * z * p);
 }
 
 // atan(t) for |t| <= 1 / 16: Taylor to degree 17 (the remainder is below 2^-70 t).
 inline double atan_reduced(double t) {
   const double z = t * t;
-  double p = 1.0 / 17;
-  p = -p * z + 1.0 / 15;
-  p = -p * z + 1.0 / 13;
-  p = -p * z + 1.0 / 11;
-  p = -p * z + 1.0 / 9;
-  p = -p * z + 1.0 / 7;
-  p = -p * z + 1.0 / 5;
-  p = -p * z + 1.0 / 3;
-  return t - t * z * p;
+  const double q =
+      horner(z, {1.0 / 17, -1.0 / 15, 1.0 / 13, -1.0 / 11, 1.0 / 9, -1.0 / 7, 1.0 / 5, -1.0 / 3});
+  return t + t * z * q;
 }
 
 // atan(k / 8), k = 0..8, as a double and the double nearest the rest.
@@ -128,8 +112,9 @@ inline double exp(double x) {
 }
 
 inline double log(double x) {
-  if (!(x > 0.0)) return x == 0.0 ? -std::numeric_limits<double>::infinity()
-                                  : std::numeric_limits<double>::quiet_NaN();
+  if (!(x > 0.0))
+    return x == 0.0 ? -std::numeric_limits<double>::infinity()
+                    : std::numeric_limits<double>::quiet_NaN();
   if (x == std::numeric_limits<double>::infinity()) return x;
   int64_t e = 0;
   if (x < std::numeric_limits<double>::min()) {  // subnormal: make it normal first
