@@ -91,11 +91,6 @@ double upper_incomplete_gamma(double a, double x) {
          });
 }
 
-double sample_variance(std::span<const double> xs) {
-  const double s = summarize(xs).stddev;
-  return s * s;
-}
-
 // P(U <= u) for samples of m and n values without ties: the number of m-subsets of ranks
 // 1..m+n by rank sum, counted in doubles (C(99, 49) ~ 5e28 is well within range).
 double exact_u_cdf(double u, int m, int n) {
@@ -156,8 +151,9 @@ Interval difference_ci95(std::span<const double> a, std::span<const double> b) {
   if (a.size() < 2 || b.size() < 2) {
     throw std::invalid_argument("difference_ci95: needs two values in each sample");
   }
-  const double d = summarize(a).mean - summarize(b).mean;
-  const double va = sample_variance(a) / a.size(), vb = sample_variance(b) / b.size();
+  const Summary sa = summarize(a), sb = summarize(b);
+  const double d = sa.mean - sb.mean;
+  const double va = sa.stddev * sa.stddev / a.size(), vb = sb.stddev * sb.stddev / b.size();
   const double se2 = va + vb;
   if (se2 == 0.0) return {d, d};
   const double df = se2 * se2 / (va * va / (a.size() - 1.0) + vb * vb / (b.size() - 1.0));

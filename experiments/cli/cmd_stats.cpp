@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
@@ -28,7 +29,8 @@ void add_stats_command(CLI::App& app) {
       fail("stats: {}: not an experiment's trials.csv (its header)", trials.string());
     }
     // Both computed before either is written: a bad row leaves both files as they were.
-    const std::string summary = summary_csv(text), statistics = statistics_csv(text);
+    const std::vector<TrialGroup> groups = read_trial_groups(text);
+    const std::string summary = summary_csv(groups), statistics = statistics_csv(groups);
     write_file_atomically(std::filesystem::path(dir) / "summary.csv", summary);
     write_file_atomically(std::filesystem::path(dir) / "statistics.csv", statistics);
     std::printf("%s/summary.csv, %s/statistics.csv\n", dir.c_str(), dir.c_str());

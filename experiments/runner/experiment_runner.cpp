@@ -250,11 +250,7 @@ void check_evaluation_file(const fs::path& path, int rows) {
     ++n;
     const std::vector<std::string> f = split_csv_row(line);
     bool ok = f.size() == 14;
-    for (std::size_t k = 11; ok && k < 14; ++k) {
-      double v = 0;
-      const auto [end, ec] = std::from_chars(f[k].data(), f[k].data() + f[k].size(), v);
-      ok = ec == std::errc() && end == f[k].data() + f[k].size() && std::isfinite(v);
-    }
+    for (std::size_t k = 11; ok && k < 14; ++k) ok = finite_number(f[k]).has_value();
     if (!ok) {
       fail("{}: line {}: not an evaluation row (delete the file to recompute it)", path.string(),
            n);
@@ -305,6 +301,13 @@ bool prepare_folder(const ExperimentSpec& spec, const ExperimentOptions& o) {
 }
 
 }  // namespace
+
+std::optional<double> finite_number(std::string_view field) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v)) return {};
+  return v;
+}
 
 std::vector<std::string> split_csv_row(const std::string& line) {
   std::vector<std::string> fields;
@@ -466,8 +469,9 @@ void write_results(const ExperimentOptions& o, const ExperimentPlan& plan, order
   std::string trials = kTrialHeader;
   for (const Group& g : plan.groups) trials += read_file(g.file);
   write_file_atomically(o.out / "trials.csv", trials);
-  write_file_atomically(o.out / "summary.csv", summary_csv(trials));
-  write_file_atomically(o.out / "statistics.csv", statistics_csv(trials));
+  const std::vector<TrialGroup> groups = read_trial_groups(trials);
+  write_file_atomically(o.out / "summary.csv", summary_csv(groups));
+  write_file_atomically(o.out / "statistics.csv", statistics_csv(groups));
   manifest["finished"] = true;
   manifest["wall_seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

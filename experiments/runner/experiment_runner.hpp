@@ -12,7 +12,9 @@
 // generation in progress; a finished folder is never overwritten without --force. A resumed
 // run must have the inputs of the run it continues (experiment_inputs.hpp).
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/evaluation.hpp"
@@ -32,6 +34,8 @@ enum class ExperimentOutcome { finished, interrupted, complete };
 
 // The fields of one row of the tidy CSVs (they hold no quoted fields).
 std::vector<std::string> split_csv_row(const std::string& line);
+// A field that is a finite number, whole (as the CSVs write them); nothing otherwise.
+std::optional<double> finite_number(std::string_view field);
 
 // Registers every job kind a forage process can be asked to evaluate (the algorithms' trainers
 // and the experiment trials): what an MPI worker rank must know before it serves.

@@ -2,9 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cmath>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -35,21 +34,18 @@ enum Column {
   kColumns
 };
 
-struct TrialGroup {
-  std::vector<std::string> key;  // the first kGroupColumns fields
-  std::vector<double> percent, fitness, fitness_percent;
-};
-
 double number(const std::string& field, int line) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v)) {
-    fail("trials.csv: line {}: '{}' is not a number", line, field);
-  }
-  return v;
+  const std::optional<double> v = finite_number(field);
+  if (!v) fail("trials.csv: line {}: '{}' is not a number", line, field);
+  return *v;
 }
 
-// The groups in order of first appearance.
+std::string joined(const std::vector<std::string>& fields) {
+  return fmt::format("{}", fmt::join(fields, ","));
+}
+
+}  // namespace
+
 std::vector<TrialGroup> read_trial_groups(const std::string& trials_csv) {
   std::vector<TrialGroup> groups;
   std::map<std::vector<std::string>, std::size_t> index;
@@ -72,18 +68,12 @@ std::vector<TrialGroup> read_trial_groups(const std::string& trials_csv) {
   return groups;
 }
 
-std::string joined(const std::vector<std::string>& fields) {
-  return fmt::format("{}", fmt::join(fields, ","));
-}
-
-}  // namespace
-
-std::string summary_csv(const std::string& trials_csv) {
+std::string summary_csv(std::span<const TrialGroup> groups) {
   std::string out =
       "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,n,"
       "percent_mean,percent_std,fitness_mean,fitness_std,fitness_percent_mean,fitness_percent_"
       "std\n";
-  for (const TrialGroup& g : read_trial_groups(trials_csv)) {
+  for (const TrialGroup& g : groups) {
     const Summary p = summarize(g.percent), f = summarize(g.fitness),
                   q = summarize(g.fitness_percent);
     out += fmt::format("{},{},{:.4f},{:.4f},{:.2f},{:.2f},{:.4f},{:.4f}\n", joined(g.key), p.n,
@@ -92,8 +82,7 @@ std::string summary_csv(const std::string& trials_csv) {
   return out;
 }
 
-std::string statistics_csv(const std::string& trials_csv) {
-  const std::vector<TrialGroup> groups = read_trial_groups(trials_csv);
+std::string statistics_csv(std::span<const TrialGroup> groups) {
   // Pairs of groups evaluated side by side: the same experiment, label, distribution and size.
   struct Pair {
     const TrialGroup *a, *b;
@@ -140,14 +129,14 @@ std::string statistics_csv(const std::string& trials_csv) {
     const auto& a = p.a->key;
     const auto& b = p.b->key;
     const Interval ia = mean_ci95(p.a->percent), ib = mean_ci95(p.b->percent);
+    const double ma = summarize(p.a->percent).mean, mb = summarize(p.b->percent).mean;
     out += fmt::format(
         "{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
         "{:.4f},{:.1f},{:.6f},{:.6f},{}\n",
         a[kExperiment], a[kLabel], a[kEvaluatedOn], a[kRobots], a[kController], a[kTrainedOn],
-        b[kController], b[kTrainedOn], p.a->percent.size(), p.b->percent.size(),
-        summarize(p.a->percent).mean, ia.low, ia.high, summarize(p.b->percent).mean, ib.low,
-        ib.high, summarize(p.a->percent).mean - summarize(p.b->percent).mean, p.difference.low,
-        p.difference.high, p.test.u, p.test.p, holm[k], p.test.exact ? "yes" : "no");
+        b[kController], b[kTrainedOn], p.a->percent.size(), p.b->percent.size(), ma, ia.low,
+        ia.high, mb, ib.low, ib.high, ma - mb, p.difference.low, p.difference.high, p.test.u,
+        p.test.p, holm[k], p.test.exact ? "yes" : "no");
   }
   return out;
 }

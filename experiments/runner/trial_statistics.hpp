@@ -4,11 +4,24 @@
 // evaluated side by side compared by Welch's interval of the difference and a Mann-Whitney U
 // test, Holm-corrected across the swarm sizes of the pair). Both are computed from the CSV
 // alone, so `forage stats DIR` recomputes them for any finished run.
+#include <span>
 #include <string>
+#include <vector>
 
 namespace forage {
 
-std::string summary_csv(const std::string& trials_csv);
-std::string statistics_csv(const std::string& trials_csv);
+// The trials of one group: experiment, label, algorithm, controller, trained_on,
+// trained_robots, evaluated_on, robots.
+struct TrialGroup {
+  std::vector<std::string> key;
+  std::vector<double> percent, fitness, fitness_percent;
+};
+
+// The groups of a trials.csv in order of first appearance; a damaged row is a UserError
+// naming trials.csv and its line.
+std::vector<TrialGroup> read_trial_groups(const std::string& trials_csv);
+
+std::string summary_csv(std::span<const TrialGroup> groups);
+std::string statistics_csv(std::span<const TrialGroup> groups);
 
 }  // namespace forage

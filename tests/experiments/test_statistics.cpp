@@ -115,7 +115,7 @@ TEST(Statistics, StatisticsCsvComparesSideBySideGroupsWithHolmAcrossSizes) {
       csv += trials_row("b", robots, t, 20.0 + t + robots);
     }
   }
-  const std::string out = statistics_csv(csv);
+  const std::string out = statistics_csv(read_trial_groups(csv));
   // A header and one row per size (a against b), each p Holm-adjusted over the two sizes.
   int rows = 0;
   for (char ch : out) rows += ch == '\n';
@@ -123,7 +123,7 @@ TEST(Statistics, StatisticsCsvComparesSideBySideGroupsWithHolmAcrossSizes) {
   EXPECT_NE(out.find("e,l,random,2,a,-,b,-,5,5,12.0000,"), std::string::npos) << out;
   // a < b everywhere: U = 0, exact two-sided p = 2 / C(10, 5) = 0.007937, Holm x2 = 0.015873.
   EXPECT_NE(out.find(",0.0,0.007937,0.015873,yes"), std::string::npos) << out;
-  EXPECT_THROW(statistics_csv(csv + "e,l,a,a,-,0,random,2,9,1,1,oops,1,1\n"), UserError);
+  EXPECT_THROW(read_trial_groups(csv + "e,l,a,a,-,0,random,2,9,1,1,oops,1,1\n"), UserError);
 }
 
 }  // namespace
