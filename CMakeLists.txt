@@ -10,7 +10,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(FORAGE_WITH_MPI "Build the MPI evaluation backend when OpenMPI is found" ON)
-option(FORAGE_NATIVE "Optimise for the building machine's CPU (-march=native)" ON)
+# Off by default: the hot loops pick their SIMD level at run time (Highway), and the rest is
+# plain x86-64, so every CPU computes the same bits. On, the compiler may use the building
+# CPU's instructions everywhere (results stay the same: docs/reproducibility.md).
+option(FORAGE_NATIVE "Optimise for the building machine's CPU (-march=native)" OFF)
 option(FORAGE_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; the fuzz preset)" OFF)
 
 # Every dependency is a Debian package (scripts/bootstrap installs them); nothing is fetched.
@@ -25,6 +28,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(hwy REQUIRED)
 if(FORAGE_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()

@@ -2,6 +2,7 @@
 // Plain 2D vectors and angles. Positions in metres, angles in radians, x east, y north.
 #include <cmath>
 #include <numbers>
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -28,7 +29,8 @@ inline constexpr double distance2(Vec2 a, Vec2 b) {
   return (a - b).norm2();
 }
 inline Vec2 unit(double angle_rad) {
-  return {std::cos(angle_rad), std::sin(angle_rad)};
+  const pmath::SinCos sc = pmath::sincos(angle_rad);
+  return {sc.cos, sc.sin};
 }
 
 // Wraps an angle to [-pi, pi).
@@ -51,7 +53,7 @@ inline double wrap_angle(double a) {
 
 // Bearing of `to` seen from `from`, in [-pi, pi].
 inline double bearing(Vec2 from, Vec2 to) {
-  return std::atan2(to.y - from.y, to.x - from.x);
+  return pmath::atan2(to.y - from.y, to.x - from.x);
 }
 
 }  // namespace forage

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "arena/geometry.hpp"
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -65,7 +66,7 @@ struct RobotObservation {
   double obstacle_gap_m = std::numeric_limits<double>::infinity();
   Vec2 obstacle_direction{1.0, 0.0};
   double obstacle_bearing_rad() const {
-    return std::atan2(obstacle_direction.y, obstacle_direction.x);
+    return pmath::atan2(obstacle_direction.y, obstacle_direction.x);
   }
   // kSenseProximity: the sum of the 24 rays' readings times their directions, in the robot's
   // frame (x ahead, y to the left); and the same sum over the rays' robot sightings alone (walls

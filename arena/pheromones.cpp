@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -14,7 +15,7 @@ PheromoneField::PheromoneField(double arena_half_m, double decay_per_s, double m
       decay_per_tick_(decay_per_s / ticks_per_second) {
   if (decay_per_s > 0) {
     // Expired once exp(-decay * age) <= min_weight, i.e. age >= ln(1 / min_weight) / decay.
-    const double ticks = std::log(1.0 / min_weight) / decay_per_tick_;
+    const double ticks = pmath::log(1.0 / min_weight) / decay_per_tick_;
     lifetime_ticks_ = ticks >= 9e18 ? INT64_MAX : static_cast<int64_t>(std::ceil(ticks));
   }
 }
@@ -84,7 +85,7 @@ int PheromoneField::refresh_within(Vec2 p, double radius, int64_t tick) {
 }
 
 double PheromoneField::weight(std::size_t k, int64_t tick) const {
-  return std::exp(-decay_per_tick_ * static_cast<double>(tick - birth_tick(k)));
+  return pmath::exp(-decay_per_tick_ * static_cast<double>(tick - birth_tick(k)));
 }
 
 bool PheromoneField::any_within(Vec2 p, double radius, int64_t* hint) const {

@@ -10,6 +10,7 @@
 #include "arena/config.hpp"
 #include "arena/geometry.hpp"
 #include "arena/spatial_grid.hpp"
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -52,8 +53,9 @@ struct TurnMemo {
       s = sin[k];
       return;
     }
-    c = std::cos(t);
-    s = std::sin(t);
+    const pmath::SinCos sc = pmath::sincos(t);
+    c = sc.cos;
+    s = sc.sin;
     turn[next] = t;
     cos[next] = c;
     sin[next] = s;

@@ -14,6 +14,7 @@
 
 #include "arena/physics.hpp"
 #include "arena/spatial_grid.hpp"
+#include "common/multiversion.hpp"
 
 namespace forage {
 namespace {
@@ -30,31 +31,13 @@ class KinematicEngine final : public PhysicsEngine {
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
             const NeighbourLists& near) override {
-    if (near.half_width() < reach_)
-      throw std::logic_error("neighbour lists too short for contacts");
-    start_.resize(poses.size());
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      start_[i] = poses[i].position;
-      poses[i] = drive(poses[i], wheels[i], separation_, dt_);
-      clamp_to_walls(poses[i].position);
-    }
-    find_contacts(poses, near);
-    if (rule_ == ContactRule::motor) {
-      hold_contacts(poses, near);
-      return;
-    }
-    // A robot moves at most a few millimetres a tick, so contacts are shallow: a few relaxation
-    // passes over this tick's contacts settle even a crowd at the nest. A contact that a push
-    // creates is found next tick. A pair pushed exactly apart is often left a rounding error
-    // inside contact distance, and the pushes that follow are too small to move a coordinate:
-    // a pass that moves nothing is a fixed point (the next would compute the same), so the
-    // passes stop there, with the result the full count would give.
-    constexpr int kPasses = 12;
-    for (int pass = 0; pass < kPasses && relax_contacts(poses); ++pass) {
-    }
+    advance(poses, wheels, near);
   }
 
  private:
+  // The step itself, compiled for each x86-64 level (a virtual function cannot be).
+  void advance(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
+               const NeighbourLists& near);
   void clamp_to_walls(Vec2& p) const {
     p.x = std::clamp(p.x, -wall_, wall_);
     p.y = std::clamp(p.y, -wall_, wall_);
@@ -206,6 +189,32 @@ class KinematicEngine final : public PhysicsEngine {
   std::vector<std::pair<int, int>> candidates_;  // pairs that can overlap in the fallback
   std::vector<int> moved_at_, idle_since_;       // cut numbers (hold_contacts)
 };
+
+FORAGE_MULTIVERSION void KinematicEngine::advance(std::vector<RobotPose>& poses,
+                                                  std::span<const WheelSpeeds> wheels,
+                                                  const NeighbourLists& near) {
+  if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
+  start_.resize(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    start_[i] = poses[i].position;
+    poses[i] = drive(poses[i], wheels[i], separation_, dt_);
+    clamp_to_walls(poses[i].position);
+  }
+  find_contacts(poses, near);
+  if (rule_ == ContactRule::motor) {
+    hold_contacts(poses, near);
+    return;
+  }
+  // A robot moves at most a few millimetres a tick, so contacts are shallow: a few relaxation
+  // passes over this tick's contacts settle even a crowd at the nest. A contact that a push
+  // creates is found next tick. A pair pushed exactly apart is often left a rounding error
+  // inside contact distance, and the pushes that follow are too small to move a coordinate:
+  // a pass that moves nothing is a fixed point (the next would compute the same), so the
+  // passes stop there, with the result the full count would give.
+  constexpr int kPasses = 12;
+  for (int pass = 0; pass < kPasses && relax_contacts(poses); ++pass) {
+  }
+}
 
 }  // namespace
 

@@ -7,6 +7,8 @@
 
 #include "arena/errors.hpp"
 #include "arena/world.hpp"
+#include "common/multiversion.hpp"
+#include "common/portable_math.hpp"
 
 namespace forage {
 namespace {
@@ -34,7 +36,8 @@ float pm1(bool b) {
 
 }  // namespace
 
-void World::observe(unsigned sensors, std::span<RobotObservation> out, StepContext& context) const {
+FORAGE_MULTIVERSION void World::observe(unsigned sensors, std::span<RobotObservation> out,
+                                        StepContext& context) const {
   check_context(context);
   const WorldConfig& c = *config_;
   const std::size_t n = poses_.size();
@@ -54,8 +57,8 @@ void World::observe(unsigned sensors, std::span<RobotObservation> out, StepConte
     }
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2 p = poses_[i].position;
-      strength[i] = std::exp(strength[i]);  // the exponent, then the strength
-      bearing[i] = std::atan2(-p.y, -p.x);
+      strength[i] = pmath::exp(strength[i]);  // the exponent, then the strength
+      bearing[i] = pmath::atan2(-p.y, -p.x);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -189,7 +192,7 @@ void World::sense_range(int i, RobotObservation& o) const {
       const double off = std::abs(wrap_angle(normal_rel - kEyeOffsets[s]));
       const double phi = std::max(0.0, off - 0.25 * kPi);
       if (phi >= 0.5 * kPi) continue;
-      const double g = std::max(0.0, dist / std::cos(phi) - r);
+      const double g = std::max(0.0, dist / pmath::cos(phi) - r);
       gap[s] = std::min(gap[s], g);
     }
   }
@@ -205,7 +208,7 @@ namespace forage {
 // Each ray starts at the body's surface and sees up to range_reach_m beyond it: a robot where
 // the ray meets its disc, a wall where the ray crosses it. A ray reads 1 - gap / reach for the
 // nearest thing it meets, 0 for nothing.
-void World::sense_proximity(int i, RobotObservation& o) const {
+FORAGE_MULTIVERSION void World::sense_proximity(int i, RobotObservation& o) const {
   const WorldConfig& c = *config_;
   const double r = c.robot_radius_m, reach = c.range_reach_m;
   const RobotPose& pose = poses_[i];

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <numbers>
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -77,10 +78,10 @@ class Rng {
   double normal() {
     const double u1 = 1.0 - uniform();  // (0, 1]
     const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    return std::sqrt(-2.0 * pmath::log(u1)) * pmath::cos(2.0 * std::numbers::pi * u2);
   }
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
-  double exponential(double rate) { return -std::log(1.0 - uniform()) / rate; }
+  double exponential(double rate) { return -pmath::log(1.0 - uniform()) / rate; }
 
   // The whole state, for checkpoints.
   struct State {

@@ -5,6 +5,7 @@
 
 #include "algorithms/cpfa/pheromone_choice.hpp"
 #include "algorithms/cpfa/poisson.hpp"
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -42,7 +43,7 @@ std::string_view cpfa_state_name(CpfaState state) {
 }
 
 double informed_turn_stddev_rad(double omega_rad, double lambda_id, int informed_steps) {
-  return omega_rad + (4 * kPi - omega_rad) * std::exp(-lambda_id * informed_steps);
+  return omega_rad + (4 * kPi - omega_rad) * pmath::exp(-lambda_id * informed_steps);
 }
 
 CpfaBrain::CpfaBrain(const CpfaModel& model, const TrialContext& trial, int robot)

@@ -3,6 +3,7 @@
 // which CPFA turns the seed count of a site into the probability of laying a pheromone or
 // returning to it (SPEC 3).
 #include <cmath>
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -14,7 +15,7 @@ inline double poisson_cdf(int k, double lambda) {
     term *= lambda / i;
     sum += term;
   }
-  return std::exp(-lambda) * sum;
+  return pmath::exp(-lambda) * sum;
 }
 
 }  // namespace forage

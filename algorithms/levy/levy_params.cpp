@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/portable_math.hpp"
 #include "common/toml_reader.hpp"
 
 namespace forage {
@@ -34,7 +35,7 @@ LevyParams take_levy_params(Settings& settings) {
 }
 
 double levy_step_length(const LevyParams& p, double u, double longest_m) {
-  return std::min(p.step_scale_m * std::pow(u, -1.0 / (p.mu - 1.0)), longest_m);
+  return std::min(p.step_scale_m * pmath::pow(u, -1.0 / (p.mu - 1.0)), longest_m);
 }
 
 }  // namespace forage

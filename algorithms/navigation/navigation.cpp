@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
+#include "common/portable_math.hpp"
 
 namespace forage {
 
@@ -14,7 +14,8 @@ NavigationParams navigation_params_for(const WorldConfig& world) {
   p.area_half_m = world.arena_half_m - world.robot_radius_m;
   p.wall_half_m = world.arena_half_m;
   p.avoid_drive_ticks = std::max(
-      1, static_cast<int>(std::ceil(p.avoid_distance_m / (p.drive_speed_mps * world.dt_s()) - 1e-9)));
+      1,
+      static_cast<int>(std::ceil(p.avoid_distance_m / (p.drive_speed_mps * world.dt_s()) - 1e-9)));
   p.wall_reach_m = world.robot_radius_m + world.range_reach_m;
   return p;
 }
@@ -34,8 +35,8 @@ ReturnTo take_return_to(Settings& settings) {
 
 Navigator::Navigator(const NavigationParams& params)
     : p_(&params),
-      tan_tolerance_(std::tan(params.heading_tolerance_rad)),
-      tan_avoid_(std::tan(params.avoid_angle_rad)) {}
+      tan_tolerance_(pmath::tan(params.heading_tolerance_rad)),
+      tan_avoid_(pmath::tan(params.avoid_angle_rad)) {}
 
 void Navigator::go_to(Vec2 target, const RobotObservation& o) {
   const double h = p_->area_half_m;
@@ -43,7 +44,7 @@ void Navigator::go_to(Vec2 target, const RobotObservation& o) {
   if (!inside(target)) {
     const Vec2 d = target - o.position;
     const double dist = d.norm();
-    double angle = std::atan2(d.y, d.x);
+    double angle = pmath::atan2(d.y, d.x);
     Vec2 t = target;
     // Ten right turns of 37.5 degrees sweep all directions; the robot's own position (inside)
     // is the fallback.
@@ -69,7 +70,8 @@ RobotCommand Navigator::turn_toward(double heading_error) const {
 
 Vec2 Navigator::resultant_for_target(const RobotObservation& o) const {
   const double edge = p_->wall_half_m - p_->wall_reach_m;
-  const bool next_to_wall = mode_ == Mode::go && (std::abs(target_.x) > edge || std::abs(target_.y) > edge);
+  const bool next_to_wall =
+      mode_ == Mode::go && (std::abs(target_.x) > edge || std::abs(target_.y) > edge);
   return next_to_wall ? o.proximity_robots : o.proximity_resultant;
 }
 
@@ -100,9 +102,8 @@ RobotCommand Navigator::head_for_target(const RobotObservation& o, Vec2 d) {
 RobotCommand Navigator::start_avoiding(const RobotObservation& o) {
   // Turn away: 37.5 degrees plus the obstacle's (or the resultant's) bearing, to the side away
   // from it.
-  const Vec2 d =
-      p_->avoidance == Avoidance::rays ? resultant_for_target(o) : o.obstacle_direction;
-  const double b = std::atan2(d.y, d.x);
+  const Vec2 d = p_->avoidance == Avoidance::rays ? resultant_for_target(o) : o.obstacle_direction;
+  const double b = pmath::atan2(d.y, d.x);
   const double away = b >= 0 ? -(p_->avoid_angle_rad + b) : (p_->avoid_angle_rad - b);
   heading_goal_ = wrap_angle(o.heading_rad + away);
   mode_ = Mode::avoid_turn;

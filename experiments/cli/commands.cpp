@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "common/error.hpp"
 
 namespace forage::cli {
@@ -55,11 +56,14 @@ int run_command_line(int argc, char** argv) {
   for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
   if (argc > 1 && argv[1][0] != '-' &&
       std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-    return report("error", fmt::format("unknown command '{}' (expected one of: {})", argv[1],
-                                       fmt::join(names, ", ")),
-                  2);
+    return report(
+        "error",
+        fmt::format("unknown command '{}' (expected one of: {})", argv[1], fmt::join(names, ", ")),
+        2);
   }
   try {
+    // A bad FORAGE_SIMD is refused before any command writes a file.
+    neat::simd_target();
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

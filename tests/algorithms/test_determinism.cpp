@@ -9,6 +9,7 @@
 
 #include <cstring>
 
+#include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "algorithms/neatfa/neatfa.hpp"
 #include "algorithms/neatfa/synthetic_genome.hpp"
 #include "algorithms/registry.hpp"
@@ -71,31 +72,55 @@ struct Golden {
   uint64_t hash;
 };
 
+// Last changed by issue 19: the portable exp, log, sin, cos and atan2 replaced libm's, and the
+// network's float kernel (the same bits at every SIMD level) replaced Eigen's FMA tanh. The
+// 6-robot CPFA, DDSA and random trials kept their hashes: libm and the portable functions
+// agreed on every value those trials computed.
+constexpr Golden kGolden[] = {
+    {"random", PhysicsKind::kinematic, PickupRules::equal, 6, 0x2405f0aa0165546aULL},
+    {"random", PhysicsKind::box2d, PickupRules::equal, 6, 0xbc7eaa26e24bba34ULL},
+    {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x26e8a59633d1b437ULL},
+    {"ddsa", PhysicsKind::box2d, PickupRules::equal, 6, 0xa5f4946e8d2351fbULL},
+    {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x7aab5cb139c97751ULL},
+    {"cpfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2c597ab2c3f5e75cULL},
+    {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0xe96555b7f98c085eULL},
+    {"neatfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2f7770af1968aa65ULL},
+    {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x45bcd1d65562e794ULL},
+    {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x4d8a8b6f3cec1f96ULL},
+    // Crowds: jams, where motor-held contacts take their fallback and cuts cascade.
+    {"random", PhysicsKind::kinematic, PickupRules::equal, 30, 0x4a2a07b565a72f5bULL},
+    {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 30, 0xaa8987b4bbd06423ULL},
+    {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 30, 0xbaadb8bb5ea8ee71ULL},
+};
+
+void expect_golden(const Golden& g) {
+  const uint64_t h = trial_hash(g.algorithm, g.physics, g.rules, g.robots);
+  EXPECT_EQ(h, g.hash) << g.algorithm << " / " << physics_name(g.physics) << " / "
+                       << pickup_rules_name(g.rules) << " / " << g.robots << " robots: 0x"
+                       << std::hex << h;
+}
+
 TEST(Determinism, GoldenTrialHashes) {
-  const Golden golden[] = {
-      {"random", PhysicsKind::kinematic, PickupRules::equal, 6, 0x2405f0aa0165546aULL},
-      {"random", PhysicsKind::box2d, PickupRules::equal, 6, 0xbc7eaa26e24bba34ULL},
-      {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x26e8a59633d1b437ULL},
-      {"ddsa", PhysicsKind::box2d, PickupRules::equal, 6, 0xa5f4946e8d2351fbULL},
-      {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x7aab5cb139c97751ULL},
-      {"cpfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2c597ab2c3f5e75cULL},
-      {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0xe0e77911cbd2a2caULL},
-      {"neatfa", PhysicsKind::box2d, PickupRules::equal, 6, 0xf4fb68f926122146ULL},
-      {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x45bcd1d65562e794ULL},
-      {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x4d8a8b6f3cec1f96ULL},
-      // Crowds: jams, where motor-held contacts take their fallback and cuts cascade.
-      {"random", PhysicsKind::kinematic, PickupRules::equal, 30, 0xeed762eaee3aa7a6ULL},
-      {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 30, 0xb7121c896790ae8aULL},
-      {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 30, 0x91e7c701d2b9a10aULL},
-  };
-  for (const Golden& g : golden) {
-    const uint64_t h = trial_hash(g.algorithm, g.physics, g.rules, g.robots);
-    EXPECT_EQ(h, trial_hash(g.algorithm, g.physics, g.rules, g.robots))
+  for (const Golden& g : kGolden) {
+    EXPECT_EQ(trial_hash(g.algorithm, g.physics, g.rules, g.robots),
+              trial_hash(g.algorithm, g.physics, g.rules, g.robots))
         << g.algorithm << " is not repeatable";
-    EXPECT_EQ(h, g.hash) << g.algorithm << " / " << physics_name(g.physics) << " / "
-                         << pickup_rules_name(g.rules) << " / " << g.robots << " robots: 0x"
-                         << std::hex << h;
+    expect_golden(g);
   }
+}
+
+// The network kernel at every SIMD level this CPU runs (AVX-512 down to plain C++) gives the
+// NeatFA trials' golden hashes: one binary, the same bits on every x86-64 CPU.
+TEST(Determinism, NeatfaHashesAreTheSameAtEverySimdLevel) {
+  const std::string best = neat::simd_target();
+  for (const std::string& level : neat::simd_targets()) {
+    SCOPED_TRACE(level);
+    neat::use_simd_target(level);
+    for (const Golden& g : kGolden) {
+      if (std::string(g.algorithm) == "neatfa") expect_golden(g);
+    }
+  }
+  neat::use_simd_target(best);
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ namespace {
 double ulps(double got, long double want) {
   const double w = static_cast<double>(want);
   if (got == w) return 0.0;
-  const double spacing = std::nextafter(std::abs(w), std::numeric_limits<double>::infinity()) -
-                         std::abs(w);
+  const double spacing =
+      std::nextafter(std::abs(w), std::numeric_limits<double>::infinity()) - std::abs(w);
   return static_cast<double>(std::abs(static_cast<long double>(got) - want) / spacing);
 }
 

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
@@ -221,6 +222,49 @@ TEST(BeyondThePaper, Experiment5EvaluatesEveryNewCondition) {
   const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/generalisation.py ";
   EXPECT_EQ(std::system((script + out.string() + " >/dev/null").c_str()), 0);
   fs::remove_all(out);
+}
+
+// results/method.py over a study folder shaped like results/neatfa/method: three tiny runs
+// (two of the base variant, one dense) are counted, scored and drawn.
+TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
+  const fs::path dir = scratch("method-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "configs");
+  const std::string tiny = R"([evolution]
+generations = 2
+robots = 2
+distributions = ["random"]
+trials = 1
+champion_candidates = 2
+held_out_trials = 1
+final_trials = 2
+[neat]
+population_size = 6
+[world]
+duration_s = 20
+)";
+  for (const char* v : {"base", "dense", "common", "fixed", "ten-trials", "no-held-out"}) {
+    write_file_atomically(dir / "configs" / (std::string(v) + ".toml"), tiny);
+  }
+  for (const auto& [variant, seed] : {std::pair{"base", 1}, {"base", 2}, {"dense", 1}}) {
+    const std::string run = fmt::format(
+        "FORAGE_QUIET=1 {} evolve neatfa --config {} --seed {} --out {} -j 1 >/dev/null",
+        FORAGE_BINARY, (dir / "configs" / (std::string(variant) + ".toml")).string(), seed,
+        (dir / "runs" / fmt::format("{}-{}", variant, seed)).string());
+    ASSERT_EQ(std::system(run.c_str()), 0) << run;
+  }
+  const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/method.py ";
+  ASSERT_EQ(std::system((script + dir.string() + " >/dev/null").c_str()), 0);
+  const std::string md = read_file(dir / "method.md");
+  EXPECT_NE(md.find("Finished runs: 3 of 30."), std::string::npos) << md;
+  EXPECT_NE(
+      md.find("| base | fresh environments, 3 trials, held-out selection, minimal start | 2 |"),
+      std::string::npos)
+      << md;
+  EXPECT_TRUE(fs::exists(dir / "learning-curves.png"));
+  // Bad input: a folder without runs is one error line, status 2.
+  EXPECT_EQ(
+      WEXITSTATUS(std::system((script + (dir / "configs").string() + " 2>/dev/null").c_str())), 2);
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -306,6 +306,19 @@ TEST(HostileInputs, ExperimentResumedWithADamagedEvaluation) {
   expect_all_refused(cases, csv, out, args + " --resume");
 }
 
+// FORAGE_SIMD names a SIMD level of the network kernel; an unknown one is refused before the
+// command writes anything.
+TEST(HostileInputs, UnknownSimdLevel) {
+  const fs::path dir = scratch("simd");
+  const fs::path out = results_folder(dir);
+  const auto before = snapshot(out);
+  ::setenv("FORAGE_SIMD", "avx9000", 1);
+  testing::expect_user_error("compare --scale smoke --no-plot --out " + (out / "c").string(),
+                             "FORAGE_SIMD: this CPU or build has no SIMD level 'avx9000'");
+  ::unsetenv("FORAGE_SIMD");
+  EXPECT_EQ(snapshot(out), before);
+}
+
 TEST(HostileInputs, StatsOfADamagedTrialsCsv) {
   const fs::path dir = scratch("stats");
   const fs::path out = dir / "out", file = dir / "experiment.toml";
@@ -316,10 +329,11 @@ TEST(HostileInputs, StatsOfADamagedTrialsCsv) {
       0);
   const std::string trials = slurp(out / "trials.csv");
   const std::string header = trials.substr(0, trials.find('\n') + 1);
-  const std::string row = trials.substr(header.size(), trials.find('\n', header.size()) + 1 -
-                                                           header.size());
+  const std::string row =
+      trials.substr(header.size(), trials.find('\n', header.size()) + 1 - header.size());
   const std::vector<Case> cases = {
-      {"a row cut short", header + row.substr(0, row.size() / 2) + "\n", "line 2: 10 fields, expected 14"},
+      {"a row cut short", header + row.substr(0, row.size() / 2) + "\n",
+       "line 2: 10 fields, expected 14"},
       {"not a number", header + replace_first(row, ",0.000000,", ",abc,"), "line 2: 'abc'"},
       {"binary", kBinary, "not an experiment's trials.csv"},
       {"another header", "a,b,c\n" + row, "not an experiment's trials.csv"},

@@ -1,11 +1,14 @@
 // The phenome: hand-computed activations in both modes, the documented recurrent delay,
-// batch == one lane at a time, pruning, NaN safety, and cycle detection.
+// batch == one lane at a time, every SIMD level giving the same bits, pruning, NaN safety, and
+// cycle detection.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "algorithms/neatfa/neat/network.hpp"
+#include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "algorithms/neatfa/neat/tasks/xor.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
@@ -140,6 +143,60 @@ TEST(NeatNetwork, BatchEqualsOneLaneAtATime) {
       double out[3];
       net.activate(singles[l], in[l], out);
       for (int j = 0; j < 3; ++j) ASSERT_EQ(static_cast<float>(out[j]), batch.outputs()(l, j));
+    }
+  }
+}
+
+// Every SIMD level the CPU runs (AVX-512 down to plain C++) computes the same bits: the
+// activations over a dense grid, and 40 steps of a recurrent network over 37 lanes.
+TEST(NeatNetwork, EverySimdLevelGivesTheSameBits) {
+  const std::string best = simd_target();
+  std::vector<float> grid(100001);
+  for (std::size_t i = 0; i < grid.size(); ++i) grid[i] = -30.0f + 60.0f * i / (grid.size() - 1);
+  const Genome g = random_recurrent_genome(11, 5, 3, 20, 90);
+  const Network net(g, Activation::kBipolarSigmoid, NetworkMode::kRecurrent);
+  auto run = [&] {
+    std::vector<float> values;
+    for (int a = 0; a < static_cast<int>(activation_names().size()); ++a) {
+      std::vector<float> y = grid;
+      activate_floats(static_cast<Activation>(a), y.data(), static_cast<int>(y.size()));
+      values.insert(values.end(), y.begin(), y.end());
+    }
+    NetworkState state(net, 37);
+    Rng rng(5);
+    for (int step = 0; step < 40; ++step) {
+      for (int l = 0; l < 37; ++l) {
+        for (int i = 0; i < 5; ++i) state.inputs()(l, i) = static_cast<float>(rng.uniform(-3, 3));
+      }
+      net.step(state);
+      for (int l = 0; l < 37; ++l) {
+        for (int j = 0; j < 3; ++j) values.push_back(state.outputs()(l, j));
+      }
+    }
+    return values;
+  };
+  const std::vector<float> reference = run();
+  for (const std::string& level : simd_targets()) {
+    use_simd_target(level);
+    const std::vector<float> values = run();
+    ASSERT_EQ(values.size(), reference.size());
+    EXPECT_EQ(std::memcmp(values.data(), reference.data(), values.size() * sizeof(float)), 0)
+        << level;
+  }
+  use_simd_target(best);
+  EXPECT_THROW(use_simd_target("no-such-level"), UserError);
+}
+
+// The float kernel's activations are within 2e-7 of the double formulas.
+TEST(NeatNetwork, FloatActivationsMatchTheScalarFormulas) {
+  for (int a = 0; a < static_cast<int>(activation_names().size()); ++a) {
+    std::vector<float> x(20001);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = -20.0f + 40.0f * i / (x.size() - 1);
+    std::vector<float> y = x;
+    activate_floats(static_cast<Activation>(a), y.data(), static_cast<int>(y.size()));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      ASSERT_NEAR(y[i], activate_scalar(static_cast<Activation>(a), x[i]), 2e-7)
+          << activation_names()[a] << " at " << x[i];
     }
   }
 }

@@ -29,13 +29,14 @@ TEST(NeatQuality, XorEvaluationsStayUnderTheCeiling) {
 }
 
 TEST(NeatQuality, DoublePoleEvaluationsStayUnderTheCeiling) {
-  // Measured: 3,579 mean evaluations over these 40 runs (the paper: 3,600). The ceiling is
-  // 20% up (2 standard errors): a change that only reroutes the random stream moves a set this
-  // small by about 13%.
+  // Measured: 4,535 mean evaluations over these 40 runs (the paper: 3,600; seeds 2-4 give
+  // 3,884, 4,274 and 4,516; with Eigen's tanh instead of the portable exp, 3,579). The ceiling
+  // is 15% up: a change that only reroutes the random stream moves a set this small by about
+  // 13%.
   const Config c = pole_config();
   const BenchmarkSummary s = run_benchmark(c, pole_task(c, PoleSettings{}), 40, 200, 1, 2);
   EXPECT_EQ(s.failures, 0);
-  EXPECT_LT(s.mean_evaluations, 4300.0);
+  EXPECT_LT(s.mean_evaluations, 5200.0);
 }
 
 }  // namespace

@@ -5,9 +5,4 @@ file(GLOB neat_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_library(forage_neat ${neat_sources})
 target_include_directories(forage_neat PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(forage_neat PUBLIC forage_common Eigen3::Eigen nlohmann_json::nlohmann_json
-  tomlplusplus::tomlplusplus fmt::fmt)
-# GCC 12 reports Eigen's AVX-512 tanh (min/max with a mask) as maybe-uninitialized with
-# -march=native: a false positive inside Eigen, not in our code.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")  # clang has no such warning (the fuzz preset)
-  set_source_files_properties(network.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-endif()
+  tomlplusplus::tomlplusplus fmt::fmt PRIVATE hwy::hwy)

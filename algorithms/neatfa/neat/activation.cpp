@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "common/portable_math.hpp"
 
 namespace forage::neat {
 
@@ -27,13 +28,13 @@ Activation activation_from_name(std::string_view name) {
 double activate_scalar(Activation a, double x) {
   switch (a) {
     case Activation::kSteepenedSigmoid:
-      return 1.0 / (1.0 + std::exp(-4.9 * x));
+      return 1.0 / (1.0 + pmath::exp(-4.9 * x));
     case Activation::kSigmoid:
-      return 1.0 / (1.0 + std::exp(-x));
+      return 1.0 / (1.0 + pmath::exp(-x));
     case Activation::kBipolarSigmoid:
-      return 2.0 / (1.0 + std::exp(-x)) - 1.0;
+      return 2.0 / (1.0 + pmath::exp(-x)) - 1.0;
     case Activation::kTanh:
-      return std::tanh(x);
+      return 2.0 / (1.0 + pmath::exp(-2.0 * x)) - 1.0;
   }
   throw std::logic_error("activate_scalar: bad activation");
 }

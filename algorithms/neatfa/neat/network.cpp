@@ -3,37 +3,17 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "common/error.hpp"
 
 namespace forage::neat {
 namespace {
-
-template <int kLanes>
-using Block = Eigen::Array<float, kLanes, 1>;
 
 // Inputs beyond this are clamped and weights too: sums of finite terms then stay finite.
 constexpr float kValueLimit = 1e6f;
 
 float clamp_weight(double w) {
   return static_cast<float>(std::clamp(w, double(-kValueLimit), double(kValueLimit)));
-}
-
-// The sigmoids are written as tanh (1 / (1 + exp(-a x)) = (1 + tanh(a x / 2)) / 2): Eigen's
-// vectorised float tanh is a rational function, about three times cheaper than exp plus a
-// division, and the activation is a third of a step's cost.
-template <int kLanes>
-Block<kLanes> activate_block(Activation a, const Block<kLanes>& x) {
-  switch (a) {
-    case Activation::kSteepenedSigmoid:
-      return 0.5f + 0.5f * (2.45f * x).tanh();
-    case Activation::kSigmoid:
-      return 0.5f + 0.5f * (0.5f * x).tanh();
-    case Activation::kBipolarSigmoid:
-      return (0.5f * x).tanh();
-    case Activation::kTanh:
-      return x.tanh();
-  }
-  throw std::logic_error("activate_block: bad activation");
 }
 
 }  // namespace
@@ -134,49 +114,13 @@ void Network::step(NetworkState& s) const {
     auto col = s.values_.col(i);
     col = (col == col).select(col.max(-kValueLimit).min(kValueLimit), 0.0f);  // NaN -> 0
   }
-  if (stride == kSmallBlock) {
-    run_blocks<kSmallBlock>(s);
-  } else {
-    run_blocks<kBlock>(s);
-  }
-  // Recurrent mode computes nodes in column order, so the new values are one contiguous run.
-  if (mode_ == NetworkMode::kRecurrent) {
-    s.values_.middleCols(first_output(), static_cast<int>(column_.size())) = s.next_;
-  }
-}
-
-// The hot loop: for each block of lanes, each computed node accumulates its weighted sources
-// in SIMD registers (kLanes / packet-size independent accumulators, which hides the latency
-// of the additions), then the block is activated in place.
-template <int kLanes>
-void Network::run_blocks(NetworkState& s) const {
-  namespace ei = Eigen::internal;
-  using Packet = typename ei::find_best_packet<float, kLanes>::type;
-  constexpr int kWidth = ei::unpacket_traits<Packet>::size;
-  constexpr int kPackets = kLanes / kWidth;
-  static_assert(kPackets * kWidth == kLanes);
-
-  const int stride = s.stride_;
   const bool recurrent = mode_ == NetworkMode::kRecurrent;
-  const float* values = s.values_.data();
-  float* out = recurrent ? s.next_.data() : s.values_.data();
-  const int computed = static_cast<int>(column_.size());
-  for (int base = 0; base < stride; base += kLanes) {
-    for (int k = 0; k < computed; ++k) {
-      Packet acc[kPackets];
-      for (int p = 0; p < kPackets; ++p) acc[p] = ei::pset1<Packet>(0.0f);
-      for (int c = begin_[k]; c < begin_[k + 1]; ++c) {
-        const Packet w = ei::pset1<Packet>(weight_[c]);
-        const float* src = values + std::size_t(source_[c]) * stride + base;
-        for (int p = 0; p < kPackets; ++p) {
-          acc[p] = ei::padd(acc[p], ei::pmul(w, ei::ploadu<Packet>(src + p * kWidth)));
-        }
-      }
-      float* dst = out + std::size_t(recurrent ? k : column_[k]) * stride + base;
-      for (int p = 0; p < kPackets; ++p) ei::pstoreu(dst + p * kWidth, acc[p]);
-      Eigen::Map<Block<kLanes>> block(dst);
-      block = activate_block<kLanes>(activation_, block);
-    }
+  run_network_kernel({begin_.data(), source_.data(), weight_.data(), column_.data(),
+                      static_cast<int>(column_.size()), stride, recurrent, activation_,
+                      s.values_.data(), recurrent ? s.next_.data() : s.values_.data()});
+  // Recurrent mode computes nodes in column order, so the new values are one contiguous run.
+  if (recurrent) {
+    s.values_.middleCols(first_output(), static_cast<int>(column_.size())) = s.next_;
   }
 }
 

@@ -22,10 +22,10 @@
 // output: the output sees the input one step later). State starts at 0 (but the bias).
 //
 // Inputs are sanitised in place (NaN -> 0, clamped to +-1e6) and every activation is bounded,
-// so NaN or infinity never reaches an output. Activations are computed in float with Eigen's
-// vectorised tanh (the sigmoids rewritten exactly in terms of it), within a few float ulps
-// of activate_scalar(). Lanes are independent: a lane's results are
-// bit-identical whatever B is and whatever the other lanes hold.
+// so NaN or infinity never reaches an output. Sums and activations are computed in float by
+// network_kernel.cpp, the same bits at every SIMD level, within a few float ulps of
+// activate_scalar(). Lanes are independent: a lane's results are bit-identical whatever B is
+// and whatever the other lanes hold.
 #include <span>
 #include <vector>
 
@@ -43,14 +43,10 @@ class NetworkState;
 class Network {
  public:
   // Lanes are processed in blocks of kBlock (a state's lane count is padded up to a multiple
-  // of it); states of at most kSmallBlock lanes use blocks of that size instead, so that
-  // one-lane use (e.g. a control task) does not pay for 32. 32 lanes give 8 independent SSE
-  // (4 AVX) accumulators per node, enough to hide the latency of the additions.
+  // of it); states of at most kSmallBlock lanes (one AVX-512 vector) use blocks of that size
+  // instead, so that one-lane use (e.g. a control task) does not pay for 32.
   static constexpr int kBlock = 32;
-  // One SIMD packet (4 lanes with SSE, 8 with AVX, 16 with AVX-512): the same packet type as
-  // the big blocks, so that a lane's arithmetic is identical whatever the state's size.
-  static constexpr int kSmallBlock = Eigen::internal::unpacket_traits<
-      Eigen::internal::find_best_packet<float, kBlock>::type>::size;
+  static constexpr int kSmallBlock = 16;
 
   // A UserError if mode is kFeedForward and a cycle can influence an output. `bias` is the bias
   // node's constant value.
@@ -73,8 +69,6 @@ class Network {
  private:
   friend class NetworkState;
   int first_output() const { return inputs_ + (has_bias_ ? 1 : 0); }
-  template <int kLanes>
-  void run_blocks(NetworkState& s) const;
 
   Activation activation_;
   NetworkMode mode_;

@@ -1,0 +1,176 @@
+// Highway compiles this file once per SIMD level (foreach_target.h re-includes it); HWY_ONCE
+// marks the part compiled once: the dispatch and the level selection.
+#define HWY_COMPILE_ALL_ATTAINABLE  // plain C++ (emu128) too, for the tests' comparison
+// AVX-512 with the Ice Lake / Zen 4 extensions as a level of its own; Highway 1.0 also needs it
+// to build with -march=native on such a CPU.
+#define HWY_WANT_AVX3_DL
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "algorithms/neatfa/neat/network_kernel.cpp"
+#include <hwy/foreach_target.h>  // IWYU pragma: keep
+#include <hwy/highway.h>
+
+#include <algorithm>
+
+#include "algorithms/neatfa/neat/network_kernel.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace forage::neat::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+using FloatTag = hn::ScalableTag<float>;
+using Floats = hn::Vec<FloatTag>;
+
+// exp(x) for float lanes, x clamped to [-87, 88] (the results stay normal and finite):
+// x = k ln 2 + r with |r| <= ln 2 / 2, Taylor to degree 7 (remainder below 2^-27), times 2^k
+// built from its bits.
+HWY_INLINE Floats Exp(FloatTag d, Floats x) {
+  const hn::RebindToSigned<FloatTag> di;
+  x = hn::Min(hn::Max(x, hn::Set(d, -87.0f)), hn::Set(d, 88.0f));
+  const Floats k = hn::Round(x * hn::Set(d, 1.44269504f));
+  // ln 2 in two parts, the first with 9 significant bits: k times it is exact.
+  const Floats r = (x - k * hn::Set(d, 0.693359375f)) - k * hn::Set(d, -2.12194440e-4f);
+  Floats p = hn::Set(d, 1.0f / 5040);
+  p = p * r + hn::Set(d, 1.0f / 720);
+  p = p * r + hn::Set(d, 1.0f / 120);
+  p = p * r + hn::Set(d, 1.0f / 24);
+  p = p * r + hn::Set(d, 1.0f / 6);
+  p = p * r + hn::Set(d, 0.5f);
+  p = p * r + hn::Set(d, 1.0f);
+  p = p * r + hn::Set(d, 1.0f);
+  const auto exponent = hn::ShiftLeft<23>(hn::ConvertTo(di, k) + hn::Set(di, 127));
+  return p * hn::BitCast(d, exponent);
+}
+
+// Every activation is c / (1 + exp(-a x)) - b (tanh x = 2 / (1 + exp(-2x)) - 1).
+struct Logistic {
+  float a, c, b;
+};
+HWY_INLINE Logistic logistic_of(Activation activation) {
+  switch (activation) {
+    case Activation::kSteepenedSigmoid:
+      return {4.9f, 1.0f, 0.0f};
+    case Activation::kSigmoid:
+      return {1.0f, 1.0f, 0.0f};
+    case Activation::kBipolarSigmoid:
+      return {1.0f, 2.0f, 1.0f};
+    case Activation::kTanh:
+      return {2.0f, 2.0f, 1.0f};
+  }
+  return {1.0f, 1.0f, 0.0f};
+}
+
+HWY_INLINE Floats Activate(FloatTag d, const Logistic& f, Floats x) {
+  const Floats e = Exp(d, hn::Set(d, -f.a) * x);
+  return hn::Set(d, f.c) / (hn::Set(d, 1.0f) + e) - hn::Set(d, f.b);
+}
+
+// Lanes in passes of up to 32 (2 AVX-512 vectors, 8 SSE ones; 8 lanes in plain C++): several
+// independent sums per node hide the latency of the additions.
+constexpr int kPassLanes = 32;
+constexpr int kMaxVectors = 8;
+
+void RunNetworkKernel(const NetworkKernelArgs& a) {
+  const FloatTag d;
+  const int width = static_cast<int>(hn::Lanes(d));
+  const int vectors = std::min({a.stride, kPassLanes, kMaxVectors * width}) / width;
+  const int pass = vectors * width;  // divides the stride (a multiple of 16)
+  const Logistic f = logistic_of(a.activation);
+  for (int base = 0; base < a.stride; base += pass) {
+    for (int k = 0; k < a.computed; ++k) {
+      Floats acc[kMaxVectors];
+      for (int v = 0; v < vectors; ++v) acc[v] = hn::Zero(d);
+      for (int c = a.begin[k]; c < a.begin[k + 1]; ++c) {
+        const Floats w = hn::Set(d, a.weight[c]);
+        const float* src = a.values + static_cast<std::size_t>(a.source[c]) * a.stride + base;
+        for (int v = 0; v < vectors; ++v) acc[v] = acc[v] + w * hn::LoadU(d, src + v * width);
+      }
+      float* dst =
+          a.out + static_cast<std::size_t>(a.recurrent ? k : a.column[k]) * a.stride + base;
+      for (int v = 0; v < vectors; ++v) hn::StoreU(Activate(d, f, acc[v]), d, dst + v * width);
+    }
+  }
+}
+
+void ActivateFloats(Activation activation, float* x, int n) {
+  const FloatTag d;
+  const int width = static_cast<int>(hn::Lanes(d));
+  const Logistic f = logistic_of(activation);
+  int i = 0;
+  for (; i + width <= n; i += width) hn::StoreU(Activate(d, f, hn::LoadU(d, x + i)), d, x + i);
+  if (i < n) {  // the tail through a full vector's buffer
+    HWY_ALIGN float tail[hn::MaxLanes(d)] = {};
+    std::copy(x + i, x + n, tail);
+    hn::Store(Activate(d, f, hn::Load(d, tail)), d, tail);
+    std::copy(tail, tail + (n - i), x + i);
+  }
+}
+
+}  // namespace forage::neat::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+#include <cctype>
+#include <cstdlib>
+
+#include "common/error.hpp"
+
+namespace forage::neat {
+HWY_EXPORT(RunNetworkKernel);
+HWY_EXPORT(ActivateFloats);
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  return s;
+}
+
+int64_t target_named(const std::string& name) {
+  for (const int64_t t : hwy::SupportedAndGeneratedTargets()) {
+    if (lower(hwy::TargetName(t)) == name) return t;
+  }
+  std::string known;
+  for (const std::string& n : simd_targets()) known += (known.empty() ? "" : ", ") + n;
+  fail("FORAGE_SIMD: this CPU or build has no SIMD level '{}' (it has: {})", name, known);
+}
+
+// FORAGE_SIMD=<level> picks the level once, before the first step.
+void apply_environment_once() {
+  static const bool applied = [] {
+    if (const char* name = std::getenv("FORAGE_SIMD"); name && *name) use_simd_target(name);
+    return true;
+  }();
+  (void)applied;
+}
+
+}  // namespace
+
+void run_network_kernel(const NetworkKernelArgs& args) {
+  apply_environment_once();
+  HWY_DYNAMIC_DISPATCH(RunNetworkKernel)(args);
+}
+
+void activate_floats(Activation a, float* x, int n) {
+  apply_environment_once();
+  HWY_DYNAMIC_DISPATCH(ActivateFloats)(a, x, n);
+}
+
+std::vector<std::string> simd_targets() {
+  std::vector<std::string> names;
+  for (const int64_t t : hwy::SupportedAndGeneratedTargets())
+    names.push_back(lower(hwy::TargetName(t)));
+  return names;
+}
+
+std::string simd_target() {
+  apply_environment_once();
+  return simd_targets().front();
+}
+
+void use_simd_target(const std::string& name) {
+  hwy::SetSupportedTargetsForTest(0);  // choose among all the CPU has
+  hwy::SetSupportedTargetsForTest(target_named(lower(name)));
+}
+
+}  // namespace forage::neat
+#endif  // HWY_ONCE
