@@ -108,6 +108,10 @@ struct WorldConfig {
   // Pheromones.
   double pheromone_decay_per_s = 0.0382;
   double pheromone_min_weight = 0.001;
+  // Physics (kinematic engine): how many passes a crowd's motor-held contacts get to agree
+  // before the robots still overlapping keep their start-of-tick positions (SPEC 1). Like
+  // Box2D's iteration counts, a solver setting: it decides when a wedge stalls.
+  int contact_passes = 4;
   // Physics (box2d engine), modelled on ARGoS's dynamics2d foot-bot: each robot is driven toward
   // its wheels' velocity by a joint of limited force and torque against a control body, which
   // also holds a stopped robot in place; bodies rub with friction.

@@ -27,6 +27,7 @@ class KinematicEngine final : public PhysicsEngine {
         separation_(c.wheel_separation_m),
         dt_(c.dt_s()),
         reach_(contact_reach_m(c)),
+        passes_(c.contact_passes),
         rule_(c.contacts) {}
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
@@ -92,17 +93,21 @@ class KinematicEngine final : public PhysicsEngine {
   // takes none of it. Where a crowd's cuts disagree and overlaps remain after the passes, the
   // robots involved keep their start positions (which did not overlap): nothing ever overlaps
   // by more than kSlop after a tick. (The contacts left with neither robot moving toward the
-  // other are caught there too.)
+  // other are caught there too.) The number of passes is the world's contact_passes (4): a
+  // robot wedged between two others is cut back by each in turn, and the overlaps shrink by a
+  // constant factor a pass (about 0.7), so a wedge ends in the fallback whatever the count.
+  // Counted over 30-robot trials, the ticks needing more than 4 passes: CPFA 2 %, DDSA 3 %,
+  // NeatFA 18 %, a random walk 92 %, almost all of them wedges that 12 passes did not settle
+  // either; 12 passes cost the random walk 77 % over `shove`, 4 a quarter of that.
   void hold_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near) {
     const double contact = 2 * radius_;
-    constexpr int kPasses = 12;
     // A pair's check depends on its two positions alone (and the fixed starts), so a pair that
     // needed no cut needs none again until one of its robots is cut: cuts are numbered, each
     // robot keeps the number of its last, each pair the number current at its last idle check.
     moved_at_.assign(poses.size(), 0);
     idle_since_.assign(contacts_.size(), -1);
     int cuts = 0;
-    for (int pass = 0; pass < kPasses; ++pass) {
+    for (int pass = 0; pass < passes_; ++pass) {
       bool cut = false;
       for (std::size_t c = 0; c < contacts_.size(); ++c) {
         const auto [i, j] = contacts_[c];
@@ -183,6 +188,7 @@ class KinematicEngine final : public PhysicsEngine {
   static constexpr double kSlop = 1e-9;  // an overlap below this is touching (rounding)
 
   double radius_, wall_, separation_, dt_, reach_;
+  int passes_;
   ContactRule rule_;
   std::vector<Vec2> start_;
   std::vector<std::pair<int, int>> contacts_;

@@ -11,6 +11,7 @@ nlohmann::ordered_json errors_json(const ErrorModels& e) {
 nlohmann::ordered_json world_rules_json(const WorldConfig& c) {
   return {{"rules", pickup_rules_name(c.rules)},
           {"contacts", contact_rule_name(c.contacts)},
+          {"contact_passes", c.contact_passes},
           {"start", start_layout_name(c.start)},
           {"pheromone_reinforcement", c.pheromone_reinforcement},
           {"pheromone_sense_radius_m", c.pheromone_sense_radius_m},

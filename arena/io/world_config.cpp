@@ -109,6 +109,7 @@ void read_world_config(TomlReader& w, WorldConfig& c) {
   w.get("pheromone_refresh_radius_m", c.pheromone_refresh_radius_m, 0.0, 10.0);
   w.get("pheromone_decay_per_s", c.pheromone_decay_per_s, 0.0, 1000.0);
   w.get("pheromone_min_weight", c.pheromone_min_weight, 1e-12, 0.999);
+  w.get("contact_passes", c.contact_passes, 1, 100);
   w.get("box2d_velocity_iterations", c.box2d_velocity_iterations, 1, 100);
   w.get("box2d_position_iterations", c.box2d_position_iterations, 1, 100);
   w.get("robot_mass_kg", c.robot_mass_kg, 0.001, 1000.0);

@@ -75,7 +75,9 @@ struct Golden {
 // Last changed by issue 19: the portable exp, log, sin, cos and atan2 replaced libm's, and the
 // network's float kernel (the same bits at every SIMD level) replaced Eigen's FMA tanh. The
 // 6-robot CPFA, DDSA and random trials kept their hashes: libm and the portable functions
-// agreed on every value those trials computed.
+// agreed on every value those trials computed. Then by issue 18's cost target: motor-held
+// contacts negotiate for 4 passes, not 12, before a crowd keeps its start positions (the
+// 6-robot NeatFA and 30-robot CPFA and DDSA trials have wedges that took 5-12).
 constexpr Golden kGolden[] = {
     {"random", PhysicsKind::kinematic, PickupRules::equal, 6, 0x2405f0aa0165546aULL},
     {"random", PhysicsKind::box2d, PickupRules::equal, 6, 0xbc7eaa26e24bba34ULL},
@@ -83,14 +85,14 @@ constexpr Golden kGolden[] = {
     {"ddsa", PhysicsKind::box2d, PickupRules::equal, 6, 0xa5f4946e8d2351fbULL},
     {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x7aab5cb139c97751ULL},
     {"cpfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2c597ab2c3f5e75cULL},
-    {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0xe96555b7f98c085eULL},
+    {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x4ea485c2716578e3ULL},
     {"neatfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2f7770af1968aa65ULL},
     {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x45bcd1d65562e794ULL},
     {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x4d8a8b6f3cec1f96ULL},
     // Crowds: jams, where motor-held contacts take their fallback and cuts cascade.
     {"random", PhysicsKind::kinematic, PickupRules::equal, 30, 0x4a2a07b565a72f5bULL},
-    {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 30, 0xaa8987b4bbd06423ULL},
-    {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 30, 0xbaadb8bb5ea8ee71ULL},
+    {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 30, 0x1ee52678f8bacac5ULL},
+    {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 30, 0x9b27da3e9dc2ce66ULL},
 };
 
 void expect_golden(const Golden& g) {

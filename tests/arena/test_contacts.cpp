@@ -101,8 +101,12 @@ TEST(MotorContacts, ThirtyRobotsConvergingFormAJamThatPersists) {
   for (const auto& p : w->poses()) EXPECT_GT(p.position.norm(), 0.3);
 }
 
-TEST(MotorContacts, NothingOverlapsInARandomCrowd) {
-  const WorldConfig c;
+// A crowd of 64 robots driving at random: nothing overlaps after any tick, however few passes
+// the cuts get to agree (the fallback keeps the start positions, which never overlap). The pass
+// count is live: it changes where a crowd ends, not that it never overlaps.
+std::vector<RobotPose> random_crowd_after_a_minute(int contact_passes) {
+  WorldConfig c;
+  c.contact_passes = contact_passes;
   Rng rng(7);
   std::vector<RobotPose> poses;
   for (int i = 0; i < 8; ++i) {
@@ -117,8 +121,20 @@ TEST(MotorContacts, NothingOverlapsInARandomCrowd) {
     for (auto& k : cmd)
       k = {rng.uniform(-0.16, 0.16), rng.uniform(-0.16, 0.16), LayPheromone::no, {}};
     w->step(cmd, context);
-    ASSERT_GE(min_gap(*w), -1e-9) << "tick " << t;
+    EXPECT_GE(min_gap(*w), -1e-9) << "tick " << t << ", " << contact_passes << " passes";
   }
+  return w->poses();
+}
+
+TEST(MotorContacts, NothingOverlapsInARandomCrowd) {
+  random_crowd_after_a_minute(4);
+  const auto one = random_crowd_after_a_minute(1);
+  const auto twelve = random_crowd_after_a_minute(12);
+  bool differ = false;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    differ = differ || one[i].position != twelve[i].position;
+  }
+  EXPECT_TRUE(differ) << "contact_passes changed nothing in a crowd";
 }
 
 TEST(ShoveContacts, TheFirstSpecsRuleStillPushes) {
