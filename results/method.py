@@ -6,8 +6,10 @@
 Reads DIR/runs/VARIANT-SEED/ (each a `forage evolve neatfa` folder, DIR/run.sh makes them)
 and DIR/configs/VARIANT.toml. A run's score is its champion's percent collected on the 20
 environments of champion-eval.csv, which neither training nor champion selection ever saw.
-Per variant: the finished runs' mean, sd and best score, and the exact two-sided Mann-Whitney
-U test of its scores against the base variant's. Writes the report and, beside it,
+Per variant: the finished runs' mean, sd and best score, the exact two-sided Mann-Whitney
+U test of its scores against the base variant's, and the winner's curse: the champion's score
+as its run reported it (held-out, or the best training fitness) beside its score on the unseen
+environments, both as fitness percent. Writes the report and, beside it,
 learning-curves.png/.svg: per variant, the mean over runs of the training best per trial and,
 where the champion is chosen on held-out environments, of the champion's held-out score.
 """
@@ -68,16 +70,31 @@ def read(directory):
                 continue
             history = rows(generations)
             evaluation = os.path.join(run, "champion-eval.csv")
-            score = None
+            score = unseen = None
             if os.path.exists(evaluation):
-                score = statistics.mean(float(r["percent_collected"]) for r in rows(evaluation))
+                evaluated = rows(evaluation)
+                score = statistics.mean(float(r["percent_collected"]) for r in evaluated)
+                unseen = statistics.mean(float(r["fitness_percent"]) for r in evaluated)
             timing = rows(os.path.join(run, "timing.csv"))
-            runs.append({"seed": seed, "history": history, "score": score,
+            runs.append({"seed": seed, "history": history, "score": score, "unseen": unseen,
                          "seconds": float(timing[-1]["wall_seconds"]) if timing else 0.0})
         # Fixed environments' fitness is a sum over the trials; the others', a mean.
         per_trial = trials if "fixed" in variant else 1
         study[variant] = {"runs": runs, "per_trial": per_trial}
     return study
+
+
+FITNESS_PERCENT = 100 / 3 / 256  # fitness (3 a delivery, 1 a seed held) per trial -> percent
+
+
+def reported(run, per_trial):
+    """The champion's score as its run reported it, in fitness percent: its held-out score where
+    the champion was chosen on held-out environments, else the best training fitness of the run
+    (which is how that champion was chosen)."""
+    last = run["history"][-1]
+    if "champion_held_out" in last:
+        return float(last["champion_held_out"]) * FITNESS_PERCENT
+    return max(float(g["best"]) / per_trial for g in run["history"]) * FITNESS_PERCENT
 
 
 def exact_mann_whitney(a, b):
@@ -104,22 +121,30 @@ def report(study):
              "`configs/`). 6 robots, semi-clustered, population 60 x 60 generations, 30-minute "
              "trials. A run's score: its champion's percent collected on 20 environments that "
              "neither training nor champion selection saw (`champion-eval.csv`). p: exact "
-             "two-sided Mann-Whitney U against the base's scores.", "",
+             "two-sided Mann-Whitney U against the base's scores. Reported -> unseen: the "
+             "champion's score as its run reported it (held-out, or the best training fitness) "
+             "and on the 20 unseen environments, fitness percent, mean over runs: the gap is the "
+             "winner's curse.", "",
              f"Finished runs: {done} of {5 * len(VARIANTS)}.", "",
-             "| variant | what | runs | score mean ± sd | best | p vs base | minutes per run |",
-             "|---|---|---|---|---|---|---|"]
+             "| variant | what | runs | score mean ± sd | best | p vs base | reported -> unseen "
+             "| minutes per run |",
+             "|---|---|---|---|---|---|---|---|"]
     base = [r["score"] for r in study["base"]["runs"] if r["score"] is not None]
     for variant in VARIANTS:
-        scores = [r["score"] for r in study[variant]["runs"] if r["score"] is not None]
-        minutes = [r["seconds"] / 60 for r in study[variant]["runs"] if r["score"] is not None]
+        finished = [r for r in study[variant]["runs"] if r["score"] is not None]
+        scores = [r["score"] for r in finished]
+        minutes = [r["seconds"] / 60 for r in finished]
         if scores:
             sd = statistics.stdev(scores) if len(scores) > 1 else 0.0
             p = "" if variant == "base" or len(base) < 2 or len(scores) < 2 else \
                 f"{exact_mann_whitney(scores, base)[1]:.3f}"
+            claimed = statistics.mean(reported(r, study[variant]["per_trial"]) for r in finished)
+            unseen = statistics.mean(r["unseen"] for r in finished)
             lines.append(f"| {variant} | {WHAT[variant]} | {len(scores)} | {statistics.mean(scores):.1f} "
-                         f"± {sd:.1f} % | {max(scores):.1f} % | {p} | {statistics.mean(minutes):.1f} |")
+                         f"± {sd:.1f} % | {max(scores):.1f} % | {p} | {claimed:.1f} -> {unseen:.1f} % "
+                         f"| {statistics.mean(minutes):.1f} |")
         else:
-            lines.append(f"| {variant} | {WHAT[variant]} | 0 | | | | |")
+            lines.append(f"| {variant} | {WHAT[variant]} | 0 | | | | | |")
     return "\n".join(lines)
 
 
