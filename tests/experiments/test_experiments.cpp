@@ -227,7 +227,8 @@ TEST(BeyondThePaper, Experiment5EvaluatesEveryNewCondition) {
 }
 
 // results/method.py over a study folder shaped like results/neatfa/method: three tiny runs
-// (two of the base variant, one dense) are counted, scored and drawn.
+// (two of the base variant, one dense) are counted, scored, compared at equal spend and drawn,
+// and the hand-written choice.md closes the report.
 TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
   const fs::path dir = scratch("method-" + std::to_string(::getpid()));
   fs::create_directories(dir / "configs");
@@ -244,9 +245,11 @@ population_size = 6
 [world]
 duration_s = 20
 )";
-  for (const char* v : {"base", "dense", "common", "fixed", "ten-trials", "no-held-out"}) {
+  for (const char* v :
+       {"base", "dense", "common", "fixed", "ten-trials", "no-held-out", "dense-common"}) {
     write_file_atomically(dir / "configs" / (std::string(v) + ".toml"), tiny);
   }
+  write_file_atomically(dir / "choice.md", "## The chosen method\n\nThe base, by test.\n");
   for (const auto& [variant, seed] : {std::pair{"base", 1}, {"base", 2}, {"dense", 1}}) {
     const std::string run = fmt::format(
         "FORAGE_QUIET=1 {} evolve neatfa --config {} --seed {} --out {} -j 1 >/dev/null",
@@ -257,7 +260,13 @@ duration_s = 20
   const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/method.py ";
   ASSERT_EQ(std::system((script + dir.string() + " >/dev/null").c_str()), 0);
   const std::string md = read_file(dir / "method.md");
-  EXPECT_NE(md.find("Finished runs: 3 of 30."), std::string::npos) << md;
+  EXPECT_NE(md.find("Finished runs: 3 of 35."), std::string::npos) << md;
+  // 2 generations x (6 genomes x 1 trial + 2 candidates x 1 held-out trial).
+  EXPECT_NE(md.find("after 16 trial evaluations (the base's 2 generations)"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| base | 2 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| dense | 2 | 1 |"), std::string::npos) << md;
+  EXPECT_LT(md.find("| dense | 2 | 1 |"), md.find("The base, by test."));
   EXPECT_NE(
       md.find("| base | fresh environments, 3 trials, held-out selection, minimal start | 2 |"),
       std::string::npos)

@@ -6,7 +6,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 forage=${1:-$here/../../../build/release/experiments/forage}
-variants=(base dense common fixed ten-trials no-held-out)
+variants=(base dense common fixed ten-trials no-held-out dense-common)
 for seed in 1 2 3 4 5; do
   for v in "${variants[@]}"; do
     out=$here/runs/$v-$seed
