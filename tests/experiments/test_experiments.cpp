@@ -409,8 +409,8 @@ TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
   ASSERT_EQ(std::system((script + " --list > " + listed.string()).c_str()), 0);
   const std::string list = read_file(listed);
   const std::vector<std::string> order = {
-      "cpfa-sets", "levy",        "general-controller", "compare",  "experiment1", "experiment2",
-      "figures",   "experiment4", "fidelity",           "pictures", "benchmarks"};
+      "cpfa-sets", "levy",        "general-controller", "compare",     "experiment4", "fidelity",
+      "pictures",  "experiment3", "experiment1",        "experiment2", "figures",     "benchmarks"};
   std::size_t at = 0;
   for (const std::string& step : order) {
     const std::size_t found = list.find(step, at);
@@ -422,7 +422,7 @@ TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
       0);
   const std::string dry = read_file(listed);
   EXPECT_NE(dry.find("compare --out results/compare"), std::string::npos) << dry;
-  EXPECT_NE(dry.find("experiments/experiment1.toml --scale long"), std::string::npos) << dry;
+  EXPECT_NE(dry.find("experiments/experiment1.toml --scale tenth"), std::string::npos) << dry;
   EXPECT_EQ(fs::exists(state), had_state);
   if (had_state) {
     EXPECT_EQ(read_file(state), before);
