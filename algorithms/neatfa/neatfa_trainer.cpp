@@ -38,7 +38,7 @@ class NeatfaTrainer final : public Trainer {
   std::string settings_table() const override { return "neat"; }
 
   // Any [neat] setting of forage evolve (docs/neat.md) but the ones the experiment decides.
-  void check_trainer_settings(const toml::table& settings,
+  void check_trainer_settings(const toml::table& settings, const BudgetValues& budget,
                               const std::string& where) const override {
     for (const char* fixed : {"population_size", "inputs", "outputs"}) {
       if (settings.contains(fixed)) {
@@ -52,6 +52,7 @@ class NeatfaTrainer final : public Trainer {
     neat::Config c;
     c.inputs = static_cast<int>(kNeatInputCount);
     c.outputs = 3;
+    c.population_size = static_cast<int>(budget.at("population"));
     neat::read_config(r, c);
   }
 

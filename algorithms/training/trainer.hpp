@@ -72,9 +72,11 @@ class Trainer {
   virtual std::string artifact_setting() const = 0;
   // The key of a table an experiment's controller may give this trainer (NeatFA: "neat", its
   // NEAT settings), or empty for none; check_trainer_settings rejects a bad one when the
-  // experiment file is read, naming `where`, not when training starts.
+  // experiment file is read, naming `where`, not when training starts. It is asked once per
+  // scale, with that scale's budget: a setting can be wrong for one population and not another.
   virtual std::string settings_table() const { return ""; }
   virtual void check_trainer_settings(const toml::table& /*settings*/,
+                                      const BudgetValues& /*budget*/,
                                       const std::string& /*where*/) const {}
 
   virtual TrainOutcome train(const TrainingPlan& plan, const std::filesystem::path& dir,

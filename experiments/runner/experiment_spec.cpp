@@ -94,8 +94,11 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
     if (trainer && !trainer->settings_table().empty() && t.has(trainer->settings_table())) {
       TomlReader own = t.table(trainer->settings_table());
       c.trainer_settings = own.raw();
-      trainer->check_trainer_settings(c.trainer_settings,
-                                      fmt::format("{}: controller '{}'", source, c.name));
+      for (const auto& [scale, budget] : s.scales) {
+        trainer->check_trainer_settings(
+            c.trainer_settings, budget.training.at(c.algorithm),
+            fmt::format("{}: controller '{}' (scale '{}')", source, c.name, scale));
+      }
     }
     t.finish();
     if (c.train == "evolve") {

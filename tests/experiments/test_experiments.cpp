@@ -323,7 +323,8 @@ TEST(ExperimentFiles, NeatfaTrainsWithHeldOutSelectionWhenTheScaleAsks) {
 }
 
 // A NeatFA controller's own `neat` table reaches its evolution (here the dense start), and a
-// bad one is refused when the file is read, before anything is trained or written.
+// bad one is refused when the file is read, before anything is trained or written, including
+// one that only a scale's population makes bad.
 TEST(ExperimentFiles, ANeatfaControllersNeatTableReachesItsEvolution) {
   const fs::path dir = scratch("neat-table-" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -345,6 +346,8 @@ TEST(ExperimentFiles, ANeatfaControllersNeatTableReachesItsEvolution) {
       {"value", {"initial_topology = \"random_hidden\"", "initial_topology = \"everything\""}},
       {"fixed", {"add_node_prob = 0.05", "population_size = 40"}},
       {"algorithm", {"algorithm = \"neatfa\"", "algorithm = \"cpfa\""}},
+      // Wrong for the scale's population of 6 only: checked against each scale's budget.
+      {"population", {"add_node_prob = 0.05", "target_species = 7"}},
   };
   for (const auto& [name, edit] : bad) {
     std::string text = experiment;
@@ -356,6 +359,10 @@ TEST(ExperimentFiles, ANeatfaControllersNeatTableReachesItsEvolution) {
     EXPECT_NE(r.err.find(name + ".toml"), std::string::npos) << name << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir / ("bad-" + name))) << name;
   }
+  EXPECT_NE(run("population.toml", "bad-population")
+                .err.find("controller 'nf' (scale 'smoke'): neat: target_species (7) exceeds "
+                          "population_size (6)"),
+            std::string::npos);
   fs::remove_all(dir);
 }
 
