@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""Two runs of an experiment side by side: a markdown table of percent collected (mean ± sd)
-for every row the two summary.csv files share, the first file's column first.
+"""Runs of an experiment side by side: a markdown table of percent collected (mean ± sd), one
+column per summary.csv in the order given, one row per row of the last file (a cell is empty
+where an earlier file lacks that row).
 
-    results/summary_diff.py BEFORE.csv AFTER.csv [--before-label TEXT] [--after-label TEXT]
+    results/summary_diff.py OLDEST.csv [...] NEWEST.csv [--labels "A,B,..."]
 
 A row is matched on its label, controller, the distribution it was evaluated on and the swarm
 size. To compare with a committed result: `git show COMMIT:results/experiment1/summary.csv >
@@ -29,26 +30,33 @@ def read_rows(path):
 
 
 def cell(row):
-    return f"{float(row['percent_mean']):.1f} ± {float(row['percent_std']):.1f}"
+    return f"{float(row['percent_mean']):.1f} ± {float(row['percent_std']):.1f}" if row else ""
 
 
-def table(before, after, before_label, after_label):
-    lines = [f"| label | controller | evaluated on | robots | {before_label} | {after_label} |",
-             "|---|---|---|---|---|---|"]
-    for key, row in after.items():
-        if key in before:
-            lines.append(f"| {' | '.join(key)} | {cell(before[key])} | {cell(row)} |")
+def table(runs, labels):
+    lines = [f"| label | controller | evaluated on | robots | {' | '.join(labels)} |",
+             "|---|---|---|---|" + "---|" * len(runs)]
+    for key in runs[-1]:
+        lines.append(f"| {' | '.join(key)} | "
+                     f"{' | '.join(cell(run.get(key)) for run in runs)} |")
     return "\n".join(lines) + "\n"
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("before")
-    p.add_argument("after")
-    p.add_argument("--before-label", default="before")
-    p.add_argument("--after-label", default="after")
+    p.add_argument("summaries", nargs="+", metavar="SUMMARY.csv")
+    p.add_argument("--labels", help="the columns' headings, comma-separated (default: before, "
+                                    "after for two files, else the file names)")
     a = p.parse_args()
-    print(table(read_rows(a.before), read_rows(a.after), a.before_label, a.after_label), end="")
+    if len(a.summaries) < 2:
+        raise UserError("give two summary.csv files at least")
+    if a.labels is not None:
+        labels = [s.strip() for s in a.labels.split(",")]
+        if len(labels) != len(a.summaries):
+            raise UserError(f"--labels: {len(labels)} labels for {len(a.summaries)} files")
+    else:
+        labels = ["before", "after"] if len(a.summaries) == 2 else a.summaries
+    print(table([read_rows(s) for s in a.summaries], labels), end="")
 
 
 if __name__ == "__main__":

@@ -278,6 +278,33 @@ duration_s = 20
   fs::remove_all(dir);
 }
 
+// results/summary_diff.py puts runs side by side: a column per file in the order given, a row
+// per row of the last file, an empty cell where an earlier file lacks the row; mismatched
+// labels are one error line.
+TEST(BeyondThePaper, SummaryDiffPutsRunsSideBySide) {
+  const fs::path dir = scratch("summary-diff-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string header = "label,controller,evaluated_on,robots,percent_mean,percent_std\n";
+  write_file_atomically(dir / "a.csv", header + "main,cpfa,random,6,40.04,2\n");
+  write_file_atomically(dir / "b.csv", header + "main,cpfa,random,6,45,3.26\n");
+  write_file_atomically(dir / "c.csv",
+                        header + "main,cpfa,random,6,50,1\nmain,ddsa,random,6,60,2\n");
+  const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/summary_diff.py ";
+  const std::string files = fmt::format("{0}/a.csv {0}/b.csv {0}/c.csv", dir.string());
+  const fs::path out = dir / "out.md";
+  ASSERT_EQ(std::system((script + files + " --labels 'old, mid, new' > " + out.string()).c_str()),
+            0);
+  EXPECT_EQ(read_file(out),
+            "| label | controller | evaluated on | robots | old | mid | new |\n"
+            "|---|---|---|---|---|---|---|\n"
+            "| main | cpfa | random | 6 | 40.0 ± 2.0 | 45.0 ± 3.3 | 50.0 ± 1.0 |\n"
+            "| main | ddsa | random | 6 |  |  | 60.0 ± 2.0 |\n");
+  const int bad = std::system((script + files + " --labels x,y 2> " + out.string()).c_str());
+  EXPECT_EQ(WEXITSTATUS(bad), 2);
+  EXPECT_EQ(read_file(out), "summary_diff.py: error: --labels: 2 labels for 3 files\n");
+  fs::remove_all(dir);
+}
+
 // A tiny experiment: one NeatFA controller evolved for 3 generations at 2 robots on random and
 // evaluated there; `scale` and `controller` add lines to its smoke scale and its controller.
 std::string tiny_neatfa_experiment(const std::string& scale, const std::string& controller) {
