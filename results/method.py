@@ -169,7 +169,8 @@ def equal_budget(study):
     score (fitness percent, mean over runs) at the last generation within that budget, so a
     costlier variant (more trials per genome) is compared at the same spend."""
     base = study["base"]
-    generations = min((len(r["history"]) for r in base["runs"]), default=0)
+    generations = min((len(r["history"]) for r in base["runs"] if r["score"] is not None),
+                      default=0)
     budget = generations * base["per_generation"]
     lines = [f"At equal spend: the champion's held-out score after {budget:,} trial evaluations "
              f"(the base's {generations} generations), fitness percent, mean over runs.", "",

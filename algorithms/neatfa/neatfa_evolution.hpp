@@ -11,11 +11,12 @@
 //    generation, the same for every genome of that generation (common random numbers:
 //    selection compares genomes, not their luck with layouts).
 //
-// The champion. With `champion_candidates` k > 0 the best k genomes of each generation (by
-// training fitness) are re-evaluated on `held_out_trials` environments per distribution that
-// training never sees, the same all run; the champion is the best held-out score of the run
-// (SPEC 2: the best training fitness of a run is mostly a lucky draw). With k = 0, the
-// champion is the best training fitness, as the first runs chose it.
+// The champion. The best `champion_candidates` genomes (k, 3 by default) of each generation
+// (by training fitness) are re-evaluated on `held_out_trials` environments per distribution
+// that training never sees, the same all run; the champion is the best held-out score of the
+// run (SPEC 2: the best training fitness of a run is mostly a lucky draw; the method study,
+// results/neatfa/method, measured it). With k = 0, the champion is the best training fitness,
+// as the first runs chose it.
 //
 // Files in the output folder, each replaced atomically:
 //   config.toml         the configuration the run was started with
@@ -53,7 +54,7 @@ struct NeatfaEvolutionConfig {
   std::vector<std::string> distributions{"semi-clustered"};
   int trials = 10;
   enum class Environments { fresh, fixed, common } environments = Environments::fresh;
-  int champion_candidates = 0;  // 0: the champion is the best training fitness
+  int champion_candidates = 3;  // 0: the champion is the best training fitness
   int held_out_trials = 10;     // per distribution
   int final_trials = 10;        // per distribution
   PhysicsKind physics = PhysicsKind::kinematic;

@@ -17,10 +17,10 @@ namespace {
 constexpr BudgetKey kBudget[] = {
     {"population", 100, 2, kMaxPopulation, true, "NEAT population"},
     {"generations", 300, 1, kMaxGenerations, true, "NEAT generations"},
-    {"trials", 10, 1, 10000, true, "trials per genome (per distribution with fixed environments)"},
-    {"champion_candidates", 0, 0, 1000, true,
+    {"trials", 10, 1, 10000, true, "trials per genome and distribution"},
+    {"champion_candidates", 3, 0, 1000, true,
      "the best k genomes of each generation scored on held-out environments, the champion the "
-     "best of those scores (0: the best training fitness)"},
+     "best of those scores (0: the best training fitness, a winner's curse)"},
     {"held_out_trials", 10, 1, 10000, true, "held-out environments per distribution"},
 };
 
@@ -66,12 +66,9 @@ class NeatfaTrainer final : public Trainer {
                           {"distributions", distributions},
                           {"trials", plan.budget_int("trials")},
                           {"environments", plan.environments},
+                          {"champion_candidates", plan.budget_int("champion_candidates")},
+                          {"held_out_trials", plan.budget_int("held_out_trials")},
                           {"final_trials", 0}};
-    // Only when on, so that a run without it keeps the configuration text its checkpoint holds.
-    if (plan.budget_int("champion_candidates") > 0) {
-      evolution.insert("champion_candidates", plan.budget_int("champion_candidates"));
-      evolution.insert("held_out_trials", plan.budget_int("held_out_trials"));
-    }
     toml::table neat{{"population_size", plan.budget_int("population")}};
     for (const auto& [key, value] : plan.trainer_settings) neat.insert(key, value);
     const toml::table config{{"evolution", evolution}, {"neat", neat}, {"world", plan.world}};

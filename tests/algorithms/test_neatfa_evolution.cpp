@@ -50,6 +50,8 @@ TEST(NeatfaEvolution, ImprovesOnItsFirstGeneration) {
   while (std::getline(csv, line)) last = line;
   auto best = [](const std::string& row) { return std::stod(row.substr(row.find(',') + 1)); };
   EXPECT_GT(best(last), best(first)) << first << "\n" << last;
+  // Held-out champion selection by default (the smoke configuration does not mention it).
+  EXPECT_NE(header.find(",held_out_best,champion_held_out"), std::string::npos) << header;
   EXPECT_TRUE(fs::exists(out / "champion-eval.csv"));
   EXPECT_TRUE(fs::exists(out / "timing.csv"));
 }

@@ -368,6 +368,8 @@ TEST(ExperimentFiles, ANeatfaControllersNeatTableReachesItsEvolution) {
   const std::string config = read_file(dir / "out" / "controllers" / "nf-random-2" / "config.toml");
   EXPECT_NE(config.find("initial_topology = 'random_hidden'"), std::string::npos) << config;
   EXPECT_NE(config.find("population_size = 6"), std::string::npos) << config;
+  // Held-out champion selection is on unless a scale turns it off (SPEC 2, "The champion").
+  EXPECT_NE(config.find("champion_candidates = 3"), std::string::npos) << config;
 
   const std::map<std::string, std::pair<std::string, std::string>> bad = {
       {"value", {"initial_topology = \"random_hidden\"", "initial_topology = \"everything\""}},
@@ -394,7 +396,7 @@ TEST(ExperimentFiles, ANeatfaControllersNeatTableReachesItsEvolution) {
 }
 
 // The training evaluations (trials) one controller of `c` costs at a scale: NeatFA's
-// population x generations x trials per genome (per distribution with fixed environments),
+// population x generations x trials per genome and distribution (in every environment mode),
 // plus the held-out scores of the champion candidates; a tuner's population x generations x
 // trials.
 double training_trials(const ControllerSpec& c, const Budget& b) {
@@ -402,10 +404,9 @@ double training_trials(const ControllerSpec& c, const Budget& b) {
   if (c.algorithm != "neatfa") return v.at("population") * v.at("generations") * v.at("trials");
   const double distributions =
       c.per_distribution ? 1.0 : static_cast<double>(c.distributions.size());
-  const double per_genome = v.at("trials") * (c.environments == "fixed" ? distributions : 1.0);
-  return v.at("generations") *
-         (v.at("population") * per_genome +
-          v.at("champion_candidates") * v.at("held_out_trials") * distributions);
+  return v.at("generations") * distributions *
+         (v.at("population") * v.at("trials") +
+          v.at("champion_candidates") * v.at("held_out_trials"));
 }
 
 // Issue 21's rule for the `tenth` scale: every trained controller of experiments 1-3 costs at
