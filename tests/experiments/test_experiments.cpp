@@ -444,8 +444,9 @@ TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
   ASSERT_EQ(std::system((script + " --list > " + listed.string()).c_str()), 0);
   const std::string list = read_file(listed);
   const std::vector<std::string> order = {
-      "cpfa-sets", "levy",        "general-controller", "compare",     "experiment4", "fidelity",
-      "pictures",  "experiment3", "experiment1",        "experiment2", "figures",     "benchmarks"};
+      "cpfa-sets",   "cpfa-behaviour", "levy",      "general-controller", "compare",
+      "experiment4", "fidelity",       "pictures",  "experiment3",        "experiment1",
+      "experiment2", "figures",        "benchmarks"};
   std::size_t at = 0;
   for (const std::string& step : order) {
     const std::size_t found = list.find(step, at);
