@@ -278,6 +278,54 @@ duration_s = 20
   fs::remove_all(dir);
 }
 
+// results/neatfa/select_general.py: of the finished runs in general/runs/seed-S, the one whose
+// champion scores best on the validation set becomes general/champion.json; an unfinished run
+// is listed and skipped; no finished run is one error line.
+TEST(BeyondThePaper, SelectGeneralCopiesTheBestRunOnTheValidationSet) {
+  const fs::path dir = scratch("select-general-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "runs");
+  write_file_atomically(dir / "config.toml", R"([evolution]
+generations = 2
+robots = 2
+distributions = ["random"]
+trials = 1
+held_out_trials = 1
+final_trials = 1
+[neat]
+population_size = 6
+[world]
+duration_s = 20
+)");
+  const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/neatfa/select_general.py";
+  const std::string select =
+      fmt::format("{} --forage {} --general {}", script, FORAGE_BINARY, dir.string());
+  EXPECT_EQ(WEXITSTATUS(std::system((select + " >/dev/null 2>&1").c_str())), 2);
+  for (int seed : {1, 2}) {
+    const std::string run = fmt::format(
+        "FORAGE_QUIET=1 {} evolve neatfa --config {} --seed {} --out {} -j 1 >/dev/null",
+        FORAGE_BINARY, (dir / "config.toml").string(), seed,
+        (dir / "runs" / fmt::format("seed-{}", seed)).string());
+    ASSERT_EQ(std::system(run.c_str()), 0) << run;
+  }
+  fs::create_directories(dir / "runs" / "seed-3");  // started, not finished
+  ASSERT_EQ(std::system((select + " >/dev/null").c_str()), 0);
+  const std::string md = read_file(dir / "selection.md");
+  const std::size_t chosen = md.find(" (chosen) |");
+  ASSERT_NE(chosen, std::string::npos) << md;
+  const std::string winner = md.substr(md.rfind("seed-", chosen), 6);
+  EXPECT_EQ(read_file(dir / "champion.json"), read_file(dir / "runs" / winner / "champion.json"));
+  EXPECT_NE(md.find("Unfinished, not considered: seed-3."), std::string::npos) << md;
+  // The chosen row has the highest mean (its last cell).
+  auto mean_of = [&](const std::string& run) {
+    const std::size_t row = md.find("| " + run);
+    const std::size_t end = md.find(" |\n", row);
+    return std::stod(md.substr(md.rfind("| ", end - 1) + 2, end));
+  };
+  for (const char* run : {"seed-1", "seed-2"}) EXPECT_GE(mean_of(winner), mean_of(run)) << md;
+  fs::remove_all(dir);
+}
+
 // results/summary_diff.py puts runs side by side: a column per file in the order given, a row
 // per row of the last file, an empty cell where an earlier file lacks the row; mismatched
 // labels are one error line.

@@ -1,0 +1,109 @@
+#!/usr/bin/python3
+"""The general NeatFA controller is the best of several independent runs (restarts): each run
+in results/neatfa/general/runs/seed-S, its champion chosen within the run on that run's
+held-out environments. Runs of one configuration differ by more than configurations do
+(results/neatfa/method/method.md), so one run is a lottery ticket. This scores each run's
+champion on one validation set that no run trained or selected on (6 robots, every training
+distribution, 20 trials each, master seed 777), copies the best one's champion.json, .dot,
+generations.csv and champion-eval.csv to results/neatfa/general/, and writes selection.md.
+What evaluates the general controller afterwards (compare, experiments 4-5) uses its own
+environments again, so the reported numbers are not the ones it was picked on.
+
+    results/neatfa/select_general.py [--forage PATH] [--general DIR]
+"""
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tomllib
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from script_support import UserError, run_main, write_atomically  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+VALIDATION_SEED = 777
+VALIDATION_TRIALS = 20
+COPIED = ["champion.json", "champion.dot", "generations.csv", "champion-eval.csv"]
+FITNESS_PERCENT = 100 / 3 / 256
+
+
+def settings(general):
+    path = os.path.join(general, "config.toml")
+    try:
+        with open(path, "rb") as f:
+            evolution = tomllib.load(f)["evolution"]
+        return int(evolution["robots"]), list(evolution["distributions"])
+    except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError, ValueError) as e:
+        raise UserError(f"{path}: no [evolution] robots and distributions ({e})")
+
+
+def validate(forage, genome, robots, distribution):
+    cmd = [forage, "run", "-a", "neatfa", "--genome", genome, "-n", str(robots), "-d",
+           distribution, "-k", str(VALIDATION_TRIALS), "-s", str(VALIDATION_SEED), "-j", "2",
+           "--json"]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise UserError(f"{' '.join(cmd)}: {done.stderr.strip()}")
+    return json.loads(done.stdout)["percent_collected_mean"]
+
+
+def held_out(run):
+    """The run's own held-out score of its champion, fitness percent (last generations.csv row)."""
+    with open(os.path.join(run, "generations.csv")) as f:
+        last = f.read().strip().splitlines()
+    header, row = last[0].split(","), last[-1].split(",")
+    if "champion_held_out" not in header:
+        raise UserError(f"{run}/generations.csv: no champion_held_out column (held-out selection off)")
+    return float(row[header.index("champion_held_out")]) * FITNESS_PERCENT
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--forage", default="build/release/experiments/forage")
+    p.add_argument("--general", default="results/neatfa/general")
+    a = p.parse_args()
+    general = os.path.join(ROOT, a.general)
+    runs_dir = os.path.join(general, "runs")
+    runs = sorted(d for d in os.listdir(runs_dir) if d.startswith("seed-")) \
+        if os.path.isdir(runs_dir) else []
+    finished = [r for r in runs if os.path.exists(os.path.join(runs_dir, r, "champion-eval.csv"))]
+    if not finished:
+        raise UserError(f"{runs_dir}: no finished run (seed-S folders with champion-eval.csv)")
+    robots, distributions = settings(general)
+    scores = {}
+    for r in finished:
+        genome = os.path.join(a.general, "runs", r, "champion.json")
+        scores[r] = [validate(a.forage, genome, robots, d) for d in distributions]
+    best = max(finished, key=lambda r: statistics.mean(scores[r]))
+    for f in COPIED:
+        shutil.copyfile(os.path.join(runs_dir, best, f), os.path.join(general, f))
+    lines = ["# The general controller: the best of its runs", "",
+             f"Made by `results/neatfa/select_general.py`. Each run: `forage evolve neatfa "
+             f"--config {a.general}/config.toml --seed S --out {a.general}/runs/seed-S`. "
+             f"Validation: {robots} robots, {VALIDATION_TRIALS} trials a distribution, master "
+             f"seed {VALIDATION_SEED} (no run trained or selected on it); percent collected. "
+             f"The best mean is the committed controller (`{a.general}/champion.json`).", "",
+             "| run | own held-out score (fitness %) | " +
+             " | ".join(f"validation: {d}" for d in distributions) + " | mean |",
+             "|---|---|" + "---|" * len(distributions) + "---|"]
+    for r in finished:
+        mark = " (chosen)" if r == best else ""
+        lines.append(f"| {r}{mark} | {held_out(os.path.join(runs_dir, r)):.1f} | " +
+                     " | ".join(f"{s:.1f}" for s in scores[r]) +
+                     f" | {statistics.mean(scores[r]):.1f} |")
+    unfinished = [r for r in runs if r not in finished]
+    if unfinished:
+        lines += ["", f"Unfinished, not considered: {', '.join(unfinished)}."]
+
+    def write(temp):
+        with open(temp, "w") as f:
+            f.write("\n".join(lines) + "\n")
+    write_atomically(os.path.join(general, "selection.md"), write)
+    print(f"{a.general}/selection.md: {best}")
+
+
+if __name__ == "__main__":
+    run_main(main)
