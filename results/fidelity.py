@@ -21,9 +21,9 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from script_support import UserError, run_main, write_atomically  # noqa: E402
+from script_support import (ROOT, UserError, forage_json, run_main,  # noqa: E402
+                            write_atomically)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GENOME = "results/neatfa/general/champion.json"
 PUBLISHED = "algorithms/cpfa/presets/published.toml"
 ALGORITHMS = {  # name -> the settings that choose its committed controller
@@ -73,10 +73,7 @@ class Runner:
             cmd += ["--config", self.world_file(world)]
         for k, v in (settings or {}).items():
             cmd += ["--set", f"{k}={v}"]
-        done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-        if done.returncode != 0:
-            raise UserError(f"{' '.join(cmd)} failed: {done.stderr.strip()}")
-        j = json.loads(done.stdout)
+        j = forage_json(cmd)
         print(f"  {algorithm} x{robots} {distribution} {physics}: "
               f"{j['percent_collected_mean']:.1f} %", file=sys.stderr)
         return {"mean": j["percent_collected_mean"], "sd": j["percent_collected_std"]}

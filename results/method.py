@@ -25,7 +25,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from script_support import UserError, report_main, run_main, write_atomically  # noqa: E402
+from script_support import (FITNESS_PERCENT, UserError, report_main, run_main,  # noqa: E402
+                            write_atomically)
 
 VARIANTS = ["base", "dense", "common", "fixed", "ten-trials", "no-held-out", "dense-common"]
 WHAT = {
@@ -95,9 +96,6 @@ def read(directory):
         with open(choice) as f:
             study["choice"] = f.read().strip()
     return study
-
-
-FITNESS_PERCENT = 100 / 3 / 256  # fitness (3 a delivery, 1 a seed held) per trial -> percent
 
 
 def reported(run, per_trial):

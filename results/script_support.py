@@ -1,8 +1,13 @@
 """What the scripts in results/ share: errors in the project's format and atomic output."""
 import argparse
+import json
 import os
+import subprocess
 import sys
 import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))  # the checkout
+FITNESS_PERCENT = 100 / 3 / 256  # fitness (3 a delivery, 1 a seed held) per trial -> percent
 
 
 class UserError(Exception):
@@ -17,6 +22,20 @@ def run_main(main):
     except UserError as e:
         print(f"{name}: error: {e}", file=sys.stderr)
         sys.exit(2)
+
+
+def run_tool(cmd):
+    """Runs one of the project's binaries from the checkout's root: its standard output, or a
+    UserError naming the command with its stderr."""
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise UserError(f"{' '.join(cmd)}: {done.stderr.strip()}")
+    return done.stdout
+
+
+def forage_json(cmd):
+    """A `forage ... --json` command's output, parsed."""
+    return json.loads(run_tool(cmd))
 
 
 def write_atomically(path, write):

@@ -12,35 +12,26 @@ scripts/regenerate-results, after the tuned sets; about a minute on 2 cores).
   published set on every distribution, each tuned set on its own.
 """
 import argparse
-import json
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from script_support import UserError, run_main, write_atomically  # noqa: E402
+from script_support import (ROOT, UserError, forage_json, run_main, run_tool,  # noqa: E402
+                            write_atomically)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
 TUNED = {d: f"results/cpfa/tuned-6-{d}.toml" for d in DISTRIBUTIONS}
 
 
 def run(forage, params, distribution, trials, seed):
-    cmd = [forage, "run", "-a", "cpfa", "--params", params, "-d", distribution, "-n", "6",
-           "-k", str(trials), "-s", str(seed), "-j", "2", "--json"]
-    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise UserError(f"{' '.join(cmd)}: {done.stderr.strip()}")
-    return json.loads(done.stdout)
+    return forage_json([forage, "run", "-a", "cpfa", "--params", params, "-d", distribution,
+                        "-n", "6", "-k", str(trials), "-s", str(seed), "-j", "2", "--json"])
 
 
 def usage_rows(usage, params):
     """cpfa_usage's table rows (without its header), by distribution."""
-    cmd = [usage, "--params", params, "--trials", "10", "--seed", "1"]
-    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise UserError(f"{' '.join(cmd)}: {done.stderr.strip()}")
-    rows = [line for line in done.stdout.splitlines() if line.startswith("| ")][1:]
+    out = run_tool([usage, "--params", params, "--trials", "10", "--seed", "1"])
+    rows = [line for line in out.splitlines() if line.startswith("| ")][1:]
     return {line.split("|")[1].strip(): line for line in rows}
 
 

@@ -12,22 +12,20 @@ environments again, so the reported numbers are not the ones it was picked on.
     results/neatfa/select_general.py [--forage PATH] [--general DIR]
 """
 import argparse
-import json
+import csv
 import os
 import shutil
 import statistics
-import subprocess
 import sys
 import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from script_support import UserError, run_main, write_atomically  # noqa: E402
+from script_support import (FITNESS_PERCENT, ROOT, UserError, forage_json,  # noqa: E402
+                            run_main, write_atomically)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 VALIDATION_SEED = 777
 VALIDATION_TRIALS = 20
 COPIED = ["champion.json", "champion.dot", "generations.csv", "champion-eval.csv"]
-FITNESS_PERCENT = 100 / 3 / 256
 
 
 def settings(general):
@@ -41,23 +39,19 @@ def settings(general):
 
 
 def validate(forage, genome, robots, distribution):
-    cmd = [forage, "run", "-a", "neatfa", "--genome", genome, "-n", str(robots), "-d",
-           distribution, "-k", str(VALIDATION_TRIALS), "-s", str(VALIDATION_SEED), "-j", "2",
-           "--json"]
-    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise UserError(f"{' '.join(cmd)}: {done.stderr.strip()}")
-    return json.loads(done.stdout)["percent_collected_mean"]
+    return forage_json([forage, "run", "-a", "neatfa", "--genome", genome, "-n", str(robots),
+                        "-d", distribution, "-k", str(VALIDATION_TRIALS), "-s",
+                        str(VALIDATION_SEED), "-j", "2", "--json"])["percent_collected_mean"]
 
 
 def held_out(run):
     """The run's own held-out score of its champion, fitness percent (last generations.csv row)."""
-    with open(os.path.join(run, "generations.csv")) as f:
-        last = f.read().strip().splitlines()
-    header, row = last[0].split(","), last[-1].split(",")
-    if "champion_held_out" not in header:
-        raise UserError(f"{run}/generations.csv: no champion_held_out column (held-out selection off)")
-    return float(row[header.index("champion_held_out")]) * FITNESS_PERCENT
+    path = os.path.join(run, "generations.csv")
+    with open(path, newline="") as f:
+        last = list(csv.DictReader(f))[-1]
+    if "champion_held_out" not in last:
+        raise UserError(f"{path}: no champion_held_out column (held-out selection off)")
+    return float(last["champion_held_out"]) * FITNESS_PERCENT
 
 
 def main():

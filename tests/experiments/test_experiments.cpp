@@ -226,13 +226,9 @@ TEST(BeyondThePaper, Experiment5EvaluatesEveryNewCondition) {
   fs::remove_all(out);
 }
 
-// results/method.py over a study folder shaped like results/neatfa/method: three tiny runs
-// (two of the base variant, one dense) are counted, scored, compared at equal spend and drawn,
-// and the hand-written choice.md closes the report.
-TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
-  const fs::path dir = scratch("method-" + std::to_string(::getpid()));
-  fs::create_directories(dir / "configs");
-  const std::string tiny = R"([evolution]
+// A NeatFA evolution of seconds (2 generations of 6 genomes, 20 s trials, held-out selection)
+// for the tests of the scripts that read evolution folders.
+constexpr const char* kTinyEvolution = R"([evolution]
 generations = 2
 robots = 2
 distributions = ["random"]
@@ -245,17 +241,30 @@ population_size = 6
 [world]
 duration_s = 20
 )";
+
+// Runs `forage evolve neatfa` on `config` with `seed` into `out`; false if it failed.
+bool evolve_quietly(const fs::path& config, int seed, const fs::path& out) {
+  const std::string run =
+      fmt::format("FORAGE_QUIET=1 {} evolve neatfa --config {} --seed {} --out {} -j 1 >/dev/null",
+                  FORAGE_BINARY, config.string(), seed, out.string());
+  return std::system(run.c_str()) == 0;
+}
+
+// results/method.py over a study folder shaped like results/neatfa/method: three tiny runs
+// (two of the base variant, one dense) are counted, scored, compared at equal spend and drawn,
+// and the hand-written choice.md closes the report.
+TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
+  const fs::path dir = scratch("method-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "configs");
   for (const char* v :
        {"base", "dense", "common", "fixed", "ten-trials", "no-held-out", "dense-common"}) {
-    write_file_atomically(dir / "configs" / (std::string(v) + ".toml"), tiny);
+    write_file_atomically(dir / "configs" / (std::string(v) + ".toml"), kTinyEvolution);
   }
   write_file_atomically(dir / "choice.md", "## The chosen method\n\nThe base, by test.\n");
   for (const auto& [variant, seed] : {std::pair{"base", 1}, {"base", 2}, {"dense", 1}}) {
-    const std::string run = fmt::format(
-        "FORAGE_QUIET=1 {} evolve neatfa --config {} --seed {} --out {} -j 1 >/dev/null",
-        FORAGE_BINARY, (dir / "configs" / (std::string(variant) + ".toml")).string(), seed,
-        (dir / "runs" / fmt::format("{}-{}", variant, seed)).string());
-    ASSERT_EQ(std::system(run.c_str()), 0) << run;
+    ASSERT_TRUE(evolve_quietly(dir / "configs" / (std::string(variant) + ".toml"), seed,
+                               dir / "runs" / fmt::format("{}-{}", variant, seed)))
+        << variant << " " << seed;
   }
   const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/method.py ";
   ASSERT_EQ(std::system((script + dir.string() + " >/dev/null").c_str()), 0);
@@ -285,28 +294,15 @@ TEST(BeyondThePaper, SelectGeneralCopiesTheBestRunOnTheValidationSet) {
   const fs::path dir = scratch("select-general-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "runs");
-  write_file_atomically(dir / "config.toml", R"([evolution]
-generations = 2
-robots = 2
-distributions = ["random"]
-trials = 1
-held_out_trials = 1
-final_trials = 1
-[neat]
-population_size = 6
-[world]
-duration_s = 20
-)");
+  write_file_atomically(dir / "config.toml", kTinyEvolution);
   const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/neatfa/select_general.py";
   const std::string select =
       fmt::format("{} --forage {} --general {}", script, FORAGE_BINARY, dir.string());
   EXPECT_EQ(WEXITSTATUS(std::system((select + " >/dev/null 2>&1").c_str())), 2);
   for (int seed : {1, 2}) {
-    const std::string run = fmt::format(
-        "FORAGE_QUIET=1 {} evolve neatfa --config {} --seed {} --out {} -j 1 >/dev/null",
-        FORAGE_BINARY, (dir / "config.toml").string(), seed,
-        (dir / "runs" / fmt::format("seed-{}", seed)).string());
-    ASSERT_EQ(std::system(run.c_str()), 0) << run;
+    ASSERT_TRUE(
+        evolve_quietly(dir / "config.toml", seed, dir / "runs" / fmt::format("seed-{}", seed)))
+        << seed;
   }
   fs::create_directories(dir / "runs" / "seed-3");  // started, not finished
   ASSERT_EQ(std::system((select + " >/dev/null").c_str()), 0);
