@@ -30,6 +30,12 @@ std::string Progress::format_duration(double seconds) {
   return fmt::format("{}s", s);
 }
 
+double Progress::remaining_seconds(double elapsed, long done, long total, long done_at_start) {
+  const long done_here = done - done_at_start;
+  if (done_here <= 0) return NAN;
+  return elapsed * static_cast<double>(total - done) / static_cast<double>(done_here);
+}
+
 void Progress::update(long done, const std::string& detail) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
@@ -37,7 +43,7 @@ void Progress::update(long done, const std::string& detail) {
   if (done < total_ && now - last_print_ < min_gap) return;
   last_print_ = now;
   const double elapsed = elapsed_seconds();
-  const double eta = done > 0 ? elapsed * static_cast<double>(total_ - done) / done : NAN;
+  const double eta = remaining_seconds(elapsed, done, total_, done_at_start_);
   const std::string line =
       fmt::format("{}  {}/{}  {:.1f}%  elapsed {}  eta {}{}{}", label_, done, total_,
                   total_ > 0 ? 100.0 * done / total_ : 100.0, format_duration(elapsed),

@@ -380,6 +380,7 @@ RunOutcome run_neatfa_evolution(const NeatfaEvolutionConfig& c, const fs::path& 
   const double wall_before = run.wall_seconds.empty() ? 0.0 : run.wall_seconds.back();
   Progress progress(fmt::format("neatfa {} ({})", out.filename().string(), backend.describe()),
                     c.generations);
+  progress.resume_at(static_cast<long>(run.history.size()));
   while (!(evo.evaluated() && evo.generation() >= c.generations - 1)) {
     if (evo.evaluated()) evo.reproduce();
     evaluator.set_generation(evo.generation());

@@ -442,7 +442,10 @@ ExperimentOutcome evaluate_in_waves(const ExperimentSpec& spec, const Experiment
   const Job job = trials_job(spec.text, b.duration_s);
   const std::size_t wave_trials = 4 * static_cast<std::size_t>(std::max(backend.threads(), 1));
   const std::vector<Group>& groups = plan.groups;
+  const auto finished_before = std::count_if(groups.begin(), groups.end(),
+                                             [](const Group& g) { return fs::exists(g.file); });
   Progress progress(fmt::format("{} evaluations", spec.name), static_cast<long>(groups.size()));
+  progress.resume_at(static_cast<long>(finished_before));
   for (std::size_t i = 0; i < groups.size();) {
     std::vector<const Group*> wave;
     std::vector<std::string> payloads;

@@ -87,6 +87,7 @@ TuningOutput::TuningOutput(fs::path dir, const ParameterSpace& space, const Tuni
     write_file_atomically(dir_ / "generations.csv", generations);
     write_file_atomically(dir_ / "timing.csv", timing);
     write_best(*resumed_);
+    progress_.resume_at(resumed_->evaluations);
     return;
   }
   std::error_code ec;
