@@ -322,6 +322,44 @@ TEST(BeyondThePaper, SelectGeneralCopiesTheBestRunOnTheValidationSet) {
   fs::remove_all(dir);
 }
 
+// results/neatfa/crowd.py: a row per swarm size and wheel noise, its percent the one `forage run`
+// reports for the same trial, and the shares of standing still within 0..100; bad input is one
+// error line with exit status 2 and writes nothing.
+TEST(BeyondThePaper, CrowdMeasuresWhereTheRobotsStandStill) {
+  const fs::path dir = scratch("crowd-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/neatfa/crowd.py";
+  const std::string crowd =
+      fmt::format("{} --forage {} --out {}", script, FORAGE_BINARY, (dir / "crowd.md").string());
+  EXPECT_EQ(WEXITSTATUS(std::system((crowd + " --trials 0 >/dev/null 2>&1").c_str())), 2);
+  EXPECT_FALSE(fs::exists(dir / "crowd.md"));
+  ASSERT_EQ(std::system((crowd + " --trials 1 >/dev/null").c_str()), 0);
+  const std::string md = read_file(dir / "crowd.md");
+  const testing::CommandResult trial =
+      testing::run_forage("run -a neatfa -d semi-clustered -n 30 -s 1 --json --genome " +
+                          std::string(FORAGE_SOURCE_DIR) + "/results/neatfa/general/champion.json");
+  ASSERT_EQ(trial.status, 0) << trial.err;
+  const double percent = nlohmann::json::parse(trial.out)["percent_collected_mean"];
+  const std::size_t row = md.find("| 30 | 0.0 | ");
+  ASSERT_NE(row, std::string::npos) << md;
+  EXPECT_EQ(md.substr(row + 13, md.find(" ±", row) - row - 13), fmt::format("{:.1f}", percent));
+  int rows = 0;
+  for (std::size_t at = md.find("\n| "); at != std::string::npos; at = md.find("\n| ", at + 1)) {
+    const std::string line = md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+    if (line.starts_with("| robots")) continue;
+    ++rows;
+    double still = 0;
+    for (std::size_t c = line.find(" %"); c != std::string::npos; c = line.find(" %", c + 1)) {
+      const double share = std::stod(line.substr(line.rfind("| ", c) + 2));
+      EXPECT_GE(share, 0) << line;
+      still += share;
+    }
+    EXPECT_LE(still, 100.5) << line;
+  }
+  EXPECT_EQ(rows, 4) << md;
+  fs::remove_all(dir);
+}
+
 // results/summary_diff.py puts runs side by side: a column per file in the order given, a row
 // per row of the last file, an empty cell where an earlier file lacks the row; mismatched
 // labels are one error line.
