@@ -82,39 +82,40 @@ std::string summary_csv(std::span<const TrialGroup> groups) {
   return out;
 }
 
-std::string statistics_csv(std::span<const TrialGroup> groups) {
-  // Pairs of groups evaluated side by side: the same experiment, label, distribution and size.
-  struct Pair {
-    const TrialGroup *a, *b;
-    Interval difference;
-    RankTest test;
-  };
-  std::vector<Pair> pairs;
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    for (std::size_t j = i + 1; j < groups.size(); ++j) {
-      const auto& ka = groups[i].key;
-      const auto& kb = groups[j].key;
-      const bool side_by_side = ka[kExperiment] == kb[kExperiment] && ka[kLabel] == kb[kLabel] &&
-                                ka[kEvaluatedOn] == kb[kEvaluatedOn] && ka[kRobots] == kb[kRobots];
-      if (!side_by_side || groups[i].percent.size() < 2 || groups[j].percent.size() < 2) continue;
-      pairs.push_back({&groups[i], &groups[j],
-                       difference_ci95(groups[i].percent, groups[j].percent),
-                       mann_whitney_u(groups[i].percent, groups[j].percent)});
-    }
+namespace {
+
+// Two groups compared, and where they come from: one run's experiment and label, or "A vs B"
+// for two runs.
+struct Pair {
+  const TrialGroup *a, *b;
+  std::string experiment, label;
+};
+
+bool evaluated_alike(const TrialGroup& a, const TrialGroup& b) {
+  return a.key[kEvaluatedOn] == b.key[kEvaluatedOn] && a.key[kRobots] == b.key[kRobots] &&
+         a.percent.size() >= 2 && b.percent.size() >= 2;
+}
+
+std::string pairs_csv(const std::vector<Pair>& pairs) {
+  std::vector<Interval> difference;
+  std::vector<RankTest> test;
+  for (const Pair& p : pairs) {
+    difference.push_back(difference_ci95(p.a->percent, p.b->percent));
+    test.push_back(mann_whitney_u(p.a->percent, p.b->percent));
   }
   // Holm's family: one pair of controllers (by algorithm and training) across the sizes.
   auto family_of = [](const Pair& p) {
     const auto& a = p.a->key;
     const auto& b = p.b->key;
-    return std::vector<std::string>{a[kExperiment], a[kLabel],     a[kEvaluatedOn], a[kAlgorithm],
-                                    a[kTrainedOn],  b[kAlgorithm], b[kTrainedOn]};
+    return std::vector<std::string>{p.experiment,  p.label,       a[kEvaluatedOn], a[kAlgorithm],
+                                    a[kTrainedOn], b[kAlgorithm], b[kTrainedOn]};
   };
   std::map<std::vector<std::string>, std::vector<std::size_t>> families;
   for (std::size_t k = 0; k < pairs.size(); ++k) families[family_of(pairs[k])].push_back(k);
   std::vector<double> holm(pairs.size(), 1.0);
   for (const auto& [family, members] : families) {
     std::vector<double> p;
-    for (const std::size_t k : members) p.push_back(pairs[k].test.p);
+    for (const std::size_t k : members) p.push_back(test[k].p);
     const std::vector<double> adjusted = holm_adjust(p);
     for (std::size_t m = 0; m < members.size(); ++m) holm[members[m]] = adjusted[m];
   }
@@ -133,12 +134,42 @@ std::string statistics_csv(std::span<const TrialGroup> groups) {
     out += fmt::format(
         "{},{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
         "{:.4f},{:.1f},{:.6f},{:.6f},{}\n",
-        a[kExperiment], a[kLabel], a[kEvaluatedOn], a[kRobots], a[kController], a[kTrainedOn],
+        p.experiment, p.label, a[kEvaluatedOn], a[kRobots], a[kController], a[kTrainedOn],
         b[kController], b[kTrainedOn], p.a->percent.size(), p.b->percent.size(), ma, ia.low,
-        ia.high, mb, ib.low, ib.high, ma - mb, p.difference.low, p.difference.high, p.test.u,
-        p.test.p, holm[k], p.test.exact ? "yes" : "no");
+        ia.high, mb, ib.low, ib.high, ma - mb, difference[k].low, difference[k].high, test[k].u,
+        test[k].p, holm[k], test[k].exact ? "yes" : "no");
   }
   return out;
+}
+
+}  // namespace
+
+std::string statistics_csv(std::span<const TrialGroup> groups) {
+  std::vector<Pair> pairs;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    for (std::size_t j = i + 1; j < groups.size(); ++j) {
+      const auto& ka = groups[i].key;
+      const auto& kb = groups[j].key;
+      if (ka[kExperiment] == kb[kExperiment] && ka[kLabel] == kb[kLabel] &&
+          evaluated_alike(groups[i], groups[j])) {
+        pairs.push_back({&groups[i], &groups[j], ka[kExperiment], ka[kLabel]});
+      }
+    }
+  }
+  return pairs_csv(pairs);
+}
+
+std::string statistics_between_csv(std::span<const TrialGroup> groups,
+                                   std::span<const TrialGroup> against) {
+  std::vector<Pair> pairs;
+  for (const TrialGroup& a : groups) {
+    for (const TrialGroup& b : against) {
+      if (!evaluated_alike(a, b)) continue;
+      pairs.push_back({&a, &b, a.key[kExperiment] + " vs " + b.key[kExperiment],
+                       a.key[kLabel] + " vs " + b.key[kLabel]});
+    }
+  }
+  return pairs_csv(pairs);
 }
 
 }  // namespace forage

@@ -23,5 +23,10 @@ std::vector<TrialGroup> read_trial_groups(const std::string& trials_csv);
 
 std::string summary_csv(std::span<const TrialGroup> groups);
 std::string statistics_csv(std::span<const TrialGroup> groups);
+// Every group of one run against every group of another evaluated on the same distribution
+// and swarm size (two experiments, so other environments: the interval and the rank test are
+// unpaired, as they are within a run). Its experiment and label columns read "A vs B".
+std::string statistics_between_csv(std::span<const TrialGroup> groups,
+                                   std::span<const TrialGroup> against);
 
 }  // namespace forage

@@ -339,6 +339,23 @@ TEST(HostileInputs, StatsOfADamagedTrialsCsv) {
       {"another header", "a,b,c\n" + row, "not an experiment's trials.csv"},
   };
   expect_all_refused(cases, out / "trials.csv", out, "stats " + out.string());
+  // Comparing with another run: the two flags go together, and a damaged run on either side
+  // writes no file.
+  write(out / "trials.csv", trials);
+  const fs::path between = dir / "between.csv";
+  const auto before = snapshot(out);
+  testing::expect_user_error("stats " + out.string() + " --against " + out.string(),
+                             "--against and --out go together");
+  testing::expect_user_error(
+      "stats " + out.string() + " --against " + dir.string() + " --out " + between.string(),
+      "no trials.csv");
+  EXPECT_FALSE(fs::exists(between));
+  EXPECT_EQ(snapshot(out), before);
+  ASSERT_EQ(run_forage("stats " + out.string() + " --against " + out.string() + " --out " +
+                       between.string())
+                .status,
+            0);
+  EXPECT_EQ(slurp(between).rfind("experiment,label,evaluated_on,robots,", 0), 0u);
   fs::remove(out / "trials.csv");
   testing::expect_user_error("stats " + out.string(), "no trials.csv");
 }

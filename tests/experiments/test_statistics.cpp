@@ -99,16 +99,19 @@ TEST(Statistics, HolmMatchesRsPAdjust) {
   EXPECT_EQ(holm_adjust(big)[1], 1.0);  // capped at 1
 }
 
-std::string trials_row(const char* controller, int robots, int trial, double percent) {
-  return std::string("e,l,") + controller + "," + controller + ",-,0,random," +
+std::string trials_row(const char* controller, int robots, int trial, double percent,
+                       const char* experiment = "e") {
+  return std::string(experiment) + ",l," + controller + "," + controller + ",-,0,random," +
          std::to_string(robots) + "," + std::to_string(trial) + ",1,1," + std::to_string(percent) +
          ",1,1\n";
 }
 
+const char* const kTrialsHeader =
+    "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,trial,"
+    "trial_seed,seeds_collected,percent,fitness,fitness_percent\n";
+
 TEST(Statistics, StatisticsCsvComparesSideBySideGroupsWithHolmAcrossSizes) {
-  std::string csv =
-      "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,trial,"
-      "trial_seed,seeds_collected,percent,fitness,fitness_percent\n";
+  std::string csv = kTrialsHeader;
   for (int robots : {2, 4}) {
     for (int t = 0; t < 5; ++t) {
       csv += trials_row("a", robots, t, 10.0 + t);
@@ -124,6 +127,34 @@ TEST(Statistics, StatisticsCsvComparesSideBySideGroupsWithHolmAcrossSizes) {
   // a < b everywhere: U = 0, exact two-sided p = 2 / C(10, 5) = 0.007937, Holm x2 = 0.015873.
   EXPECT_NE(out.find(",0.0,0.007937,0.015873,yes"), std::string::npos) << out;
   EXPECT_THROW(read_trial_groups(csv + "e,l,a,a,-,0,random,2,9,1,1,oops,1,1\n"), UserError);
+}
+
+// Two runs: each controller of the first against each of the second at the same size and
+// distribution, never two of one run, Holm across the sizes; "A vs B" names where they come from.
+TEST(Statistics, StatisticsBetweenRunsPairsAcrossThemOnly) {
+  std::string one = kTrialsHeader, other = kTrialsHeader;
+  for (int robots : {2, 4}) {
+    for (int t = 0; t < 5; ++t) {
+      one += trials_row("a", robots, t, 10.0 + t, "e1");
+      one += trials_row("c", robots, t, 50.0 + t, "e1");
+      other += trials_row("b", robots, t, 20.0 + t + robots, "e2");
+    }
+  }
+  other += trials_row("b", 8, 0, 1.0, "e2") + trials_row("b", 8, 1, 2.0, "e2");  // no partner
+  const std::string out = statistics_between_csv(read_trial_groups(one), read_trial_groups(other));
+  int rows = 0;
+  for (char ch : out) rows += ch == '\n';
+  EXPECT_EQ(rows, 1 + 4) << out;  // a-b and c-b at 2 and 4 robots; never a-c
+  EXPECT_EQ(out.find(",a,-,c,"), std::string::npos) << out;
+  EXPECT_NE(out.find("e1 vs e2,l vs l,random,2,a,-,b,-,5,5,12.0000,"), std::string::npos) << out;
+  // As within one run: U = 0 each time, p = 0.007937, Holm x2 within each pair's family.
+  EXPECT_NE(out.find("e1 vs e2,l vs l,random,4,c,-,b,-,5,5,52.0000,"), std::string::npos) << out;
+  int holm = 0;
+  for (std::size_t at = out.find(",0.0,0.007937,0.015873,yes"); at != std::string::npos;
+       at = out.find(",0.0,0.007937,0.015873,yes", at + 1)) {
+    ++holm;
+  }
+  EXPECT_EQ(holm, 2) << out;  // a-b; c-b has U = 25, the same p
 }
 
 }  // namespace
