@@ -8,8 +8,8 @@ scripts/regenerate-results, after the tuned sets; about a minute on 2 cores).
 - The published set, 10 trials a distribution, master seed 1 (`forage run`).
 - The published and the three tuned sets on 20 held-out trials a distribution (master seed
   1000, never used in tuning).
-- How each set uses pheromones and site fidelity (`cpfa_usage`, 10 trials, seed 1): the
-  published set on every distribution, each tuned set on its own.
+- How each set uses pheromones and site fidelity (`cpfa_usage`, 10 trials, seed 1), each set
+  on every distribution (a tuned set's own distribution first).
 """
 import argparse
 import os
@@ -64,11 +64,11 @@ def report(forage, usage):
               "Counts per trial, mean ± sd: pheromones laid, departures by site fidelity, by a "
               "pheromone and uninformed (after the start), searches given up (p_r).", "",
               header, "|---|---|---|---|---|---|---|---|"]
-    published = usage_rows(usage, "published")
-    for d in DISTRIBUTIONS:
-        lines.append("| published " + published[d])
-    for d in DISTRIBUTIONS:
-        lines.append(f"| tuned-6-{d} " + usage_rows(usage, TUNED[d])[d])
+    for name, params, own in [("published", "published", None)] + [
+            (f"tuned-6-{d}", TUNED[d], d) for d in DISTRIBUTIONS]:
+        rows = usage_rows(usage, params)
+        for d in sorted(DISTRIBUTIONS, key=lambda d: d != own):
+            lines.append(f"| {name} " + rows[d])
     return "\n".join(lines) + "\n"
 
 
