@@ -30,6 +30,8 @@ try:
 except ImportError:  # pragma: no cover - bootstrap installs python3-matplotlib
     sys.exit("plot.py: matplotlib is missing (scripts/bootstrap installs python3-matplotlib)")
 
+from script_support import save_figure  # noqa: E402
+
 DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
 COLOURS = {"CPFA": "#7f7f7f", "DDSA": "#ff7f0e", "NeatFA": "#1f77b4",
            "NeatFA (general)": "#2ca02c", "Levy": "#9467bd", "random": "#1f77b4",
@@ -75,7 +77,7 @@ def from_one_experiment(points):
 def save(fig, out, name):
     os.makedirs(out, exist_ok=True)
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=150, bbox_inches="tight")
+        save_figure(fig, os.path.join(out, f"{name}.{ext}"))
     plt.close(fig)
     print(os.path.join(out, name + ".png"))
 

@@ -58,6 +58,17 @@ def write_atomically(path, write):
 
 
 
+def save_figure(fig, path, dpi=150):
+    """Saves a matplotlib figure atomically (its format from the name), the same bytes for the
+    same figure: an SVG without its date and with fixed element ids."""
+    import matplotlib
+    matplotlib.rcParams["svg.hashsalt"] = "forage"
+    fmt = os.path.splitext(path)[1][1:]
+    metadata = {"Date": None} if fmt == "svg" else {}
+    write_atomically(path, lambda temp: fig.savefig(temp, format=fmt, dpi=dpi, bbox_inches="tight",
+                                                    metadata=metadata))
+
+
 def report_main(doc, default_name, read, report):
     """The command line of a report script, `SCRIPT DIR [--out FILE]`: read(DIR) gives what
     report() turns into markdown, written atomically to FILE (default DIR/default_name)."""
