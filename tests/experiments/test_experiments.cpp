@@ -129,6 +129,16 @@ TEST_F(Experiments, PlotScriptDrawsTheFigures) {
        {"figure6.png", "figure6.svg", "figure7.png", "figure8.png", "ablation.png"}) {
     EXPECT_TRUE(fs::exists(figures / f)) << f;
   }
+  // Drawn again, every figure is the same bytes (no date, fixed SVG ids).
+  const fs::path again = *root_ / "figures-again";
+  ASSERT_EQ(testing::run_forage("plot " + (*root_ / "experiment1").string() + " " +
+                                (*root_ / "experiment2").string() + " " +
+                                (*root_ / "experiment3").string() + " --out " + again.string())
+                .status,
+            0);
+  for (const auto& f : fs::directory_iterator(figures)) {
+    EXPECT_EQ(read_file(f.path()), read_file(again / f.path().filename())) << f.path();
+  }
 }
 
 TEST(ExperimentResume, InterruptedRunResumesToTheSameCsvs) {
