@@ -8,7 +8,10 @@ namespace forage {
 
 PheromoneField::PheromoneField(double arena_half_m, double decay_per_s, double min_weight,
                                int ticks_per_second)
-    : grid_(arena_half_m, 0.1, 512),
+    // Cells of 0.2 m: a look-up of radius 0.09 m (sensing, refresh) spans at most 2 x 2 of
+    // them. Measured against 0.05, 0.1, 0.3 and 0.45 m (NeatFA, 10 robots): 0.2-0.3 m fastest,
+    // 10 % ahead of 0.1 m; a look-up's cost is the cells' entries it must load.
+    : grid_(arena_half_m, 0.2, 512),
       cells_(grid_.cell_count()),
       live_cells_(grid_.dim()),
       decay_per_tick_(decay_per_s / ticks_per_second) {
