@@ -29,10 +29,12 @@ void evolve(const EvolveOptions& o) {
   auto backend = make_backend(backend_threads(o.threads));
   install_stop_handlers();
   if (trainer->evolve(request, *backend) == TrainOutcome::interrupted) {
+    // The seed is part of what the checkpoint must match, so the command repeats it.
+    const std::string seed = o.seed ? " --seed " + *o.seed : "";
     std::fprintf(stderr,
                  "\nforage: interrupted; the last step is checkpointed. Resume with:\n"
-                 "  forage evolve %s --config %s --out %s --resume\n",
-                 o.algorithm.c_str(), o.config.c_str(), o.out.c_str());
+                 "  forage evolve %s --config %s --out %s%s --resume\n",
+                 o.algorithm.c_str(), o.config.c_str(), o.out.c_str(), seed.c_str());
     std::exit(130);
   }
 }

@@ -152,5 +152,42 @@ TEST(CrashSafety, KilledAndResumedNloptRunsEqualAnUninterruptedRun) {
                               {"generations.csv", "best.toml", "checkpoint.json"});
 }
 
+// Ctrl-C checkpoints and prints the command that resumes the run, --seed included (the seed is
+// part of what the checkpoint must match); that command finishes the run.
+TEST(CrashSafety, AnInterruptedRunPrintsTheCommandThatResumesIt) {
+  const fs::path root = fs::path(::testing::TempDir()) / "interrupted-evolution";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const fs::path config = root / "config.toml";
+  std::ofstream(config) << "[evolution]\ngenerations = 60\nrobots = 4\n"
+                           "distributions = [\"semi-clustered\"]\ntrials = 2\n"
+                           "[neat]\npopulation_size = 16\n[world]\nduration_s = 60\n";
+  const fs::path out = root / "run";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setenv("FORAGE_QUIET", "1", 1);
+    const std::string c = config.string(), o = out.string(), err = (root / "stderr").string();
+    if (!std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
+    ::execl(FORAGE_BINARY, "forage", "evolve", "neatfa", "--config", c.c_str(), "--out", o.c_str(),
+            "--seed", "7", "--threads", "2", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int k = 0; k < 200 && !fs::exists(out / "checkpoint.json"); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ::kill(pid, SIGINT);
+  ASSERT_EQ(wait_for(pid), 130);
+  const std::string err = read_file(root / "stderr");
+  const std::string expected = "--out " + out.string() + " --seed 7 --resume";
+  ASSERT_NE(err.find(expected), std::string::npos) << err;
+  const std::size_t at = err.find("  forage evolve ");
+  ASSERT_NE(at, std::string::npos) << err;
+  std::string command = err.substr(at + 9, err.find('\n', at) - at - 9);  // after "  forage "
+  // Without the seed the checkpoint would not match and the resume would be refused.
+  const testing::CommandResult resumed = testing::run_forage(command);
+  EXPECT_EQ(resumed.status, 0) << command << "\n" << resumed.err;
+  EXPECT_TRUE(fs::exists(out / "champion.json"));
+}
+
 }  // namespace
 }  // namespace forage
