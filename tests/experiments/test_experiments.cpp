@@ -223,5 +223,42 @@ TEST(BeyondThePaper, Experiment5EvaluatesEveryNewCondition) {
   fs::remove_all(out);
 }
 
+// scripts/regenerate-results: every step listed in dependency order, a dry run prints the
+// commands without running any or writing its state file, an unknown step is one error line.
+TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
+  const std::string script =
+      std::string(FORAGE_SOURCE_DIR) + "/scripts/regenerate-results --forage " + FORAGE_BINARY;
+  const std::string state = std::string(FORAGE_SOURCE_DIR) + "/results/regenerate-state.json";
+  const bool had_state = fs::exists(state);
+  const std::string before = had_state ? read_file(state) : "";
+  const fs::path listed = scratch("regenerate-" + std::to_string(::getpid()) + ".txt");
+  ASSERT_EQ(std::system((script + " --list > " + listed.string()).c_str()), 0);
+  const std::string list = read_file(listed);
+  const std::vector<std::string> order = {
+      "cpfa-sets", "levy",        "general-controller", "compare",  "experiment1", "experiment2",
+      "figures",   "experiment4", "fidelity",           "pictures", "benchmarks"};
+  std::size_t at = 0;
+  for (const std::string& step : order) {
+    const std::size_t found = list.find(step, at);
+    ASSERT_NE(found, std::string::npos) << step << " missing or out of order in\n" << list;
+    at = found;
+  }
+  ASSERT_EQ(
+      std::system((script + " --dry-run --only compare experiment1 > " + listed.string()).c_str()),
+      0);
+  const std::string dry = read_file(listed);
+  EXPECT_NE(dry.find("compare --out results/compare"), std::string::npos) << dry;
+  EXPECT_NE(dry.find("experiments/experiment1.toml --scale long"), std::string::npos) << dry;
+  EXPECT_EQ(fs::exists(state), had_state);
+  if (had_state) {
+    EXPECT_EQ(read_file(state), before);
+  }
+  const int bad = std::system((script + " --only nonsense 2> " + listed.string()).c_str());
+  EXPECT_EQ(WEXITSTATUS(bad), 2);
+  EXPECT_EQ(read_file(listed).rfind("regenerate-results: error: unknown step 'nonsense'", 0), 0u)
+      << read_file(listed);
+  fs::remove(listed);
+}
+
 }  // namespace
 }  // namespace forage
