@@ -44,17 +44,33 @@ void print_table(const std::filesystem::path& summary) {
   }
 }
 
+// A comparison is cheap to redo, so it always runs afresh: into OUT.partial, moved over OUT only
+// once finished, so that an interrupted or failed one leaves the previous comparison whole.
+void replace_folder(const std::filesystem::path& with, const std::filesystem::path& out) {
+  namespace fs = std::filesystem;
+  const fs::path old = out.string() + ".old";
+  std::error_code ec;
+  fs::remove_all(old, ec);
+  if (fs::exists(out)) fs::rename(out, old, ec);
+  if (!ec) fs::rename(with, out, ec);
+  if (ec) fail("{}: cannot move the finished comparison there: {}", out.string(), ec.message());
+  fs::remove_all(old, ec);
+}
+
 void compare(const CompareOptions& o) {
   const ExperimentSpec spec =
       load_experiment(std::string(FORAGE_SOURCE_DIR) + "/experiments/compare.toml");
+  std::filesystem::path out = std::filesystem::path(o.out).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();  // "results/compare/"
   ExperimentOptions options;
   options.scale = o.scale;
-  options.out = o.out;
-  options.force = true;  // a comparison is cheap to redo: always fresh
+  options.out = out.string() + ".partial";
+  options.force = true;
   auto backend = make_backend(backend_threads(o.threads));
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
-  print_table(options.out / "summary.csv");
+  replace_folder(options.out, out);
+  print_table(out / "summary.csv");
   std::printf(
       "trials: %s/trials.csv, summary: %s/summary.csv, intervals and rank tests: "
       "%s/statistics.csv\n",

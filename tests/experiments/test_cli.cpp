@@ -1,12 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "tests/test_helpers.hpp"
 
 namespace forage {
@@ -176,6 +182,45 @@ TEST(Cli, APoissonClusterDistributionAndErrorModelsComeFromTheWorldFile) {
   expect_user_error("run -d scatter --config " + bad, "poisson_seeds_per_centre: missing");
   const auto noisy = temp_file("noisy.toml", "[world]\nwheel_noise = -1\n");
   expect_user_error("run --config " + noisy, "wheel_noise");
+}
+
+// forage compare always runs afresh, beside --out, and moves the finished comparison over the
+// old one: a rerun replaces the folder whole, and an interrupted one leaves it as it was.
+TEST(Cli, CompareReplacesItsFolderWholeAndAnInterruptedOneLeavesItAsItWas) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::path(::testing::TempDir()) / ("compare-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(out / "stale.txt") << "from an older run";
+  const auto r =
+      run_forage("compare --scale smoke --no-plot --threads 2 --out " + out.string() + "/");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out / "stale.txt"));
+  EXPECT_TRUE(fs::exists(out / "summary.csv"));
+  EXPECT_FALSE(fs::exists(out.string() + ".partial"));
+  EXPECT_FALSE(fs::exists(out.string() + ".old"));
+  const std::string summary = read_file(out / "summary.csv");
+
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setenv("FORAGE_QUIET", "1", 1);
+    if (!std::freopen("/dev/null", "w", stdout)) ::_exit(126);
+    const std::string o = out.string();
+    ::execl(FORAGE_BINARY, "forage", "compare", "--no-plot", "--threads", "2", "--out", o.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const fs::path partial = out.string() + ".partial";
+  for (int k = 0; k < 400 && !fs::exists(partial / "manifest.json"); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 130);
+  EXPECT_EQ(read_file(out / "summary.csv"), summary);
+  fs::remove_all(out);
+  fs::remove_all(partial);
 }
 
 }  // namespace
