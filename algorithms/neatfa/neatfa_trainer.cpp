@@ -15,6 +15,10 @@ constexpr BudgetKey kBudget[] = {
     {"population", 100, 2, kMaxPopulation, true, "NEAT population"},
     {"generations", 300, 1, kMaxGenerations, true, "NEAT generations"},
     {"trials", 10, 1, 10000, true, "trials per genome (per distribution with fixed environments)"},
+    {"champion_candidates", 0, 0, 1000, true,
+     "the best k genomes of each generation scored on held-out environments, the champion the "
+     "best of those scores (0: the best training fitness)"},
+    {"held_out_trials", 10, 1, 10000, true, "held-out environments per distribution"},
 };
 
 TrainOutcome outcome(RunOutcome o) {
@@ -33,13 +37,18 @@ class NeatfaTrainer final : public Trainer {
                      bool resume) const override {
     toml::array distributions;
     for (const auto& d : plan.distributions) distributions.push_back(d);
-    const toml::table evolution{{"seed", static_cast<int64_t>(plan.seed >> 1)},
-                                {"generations", plan.budget_int("generations")},
-                                {"robots", plan.robots},
-                                {"distributions", distributions},
-                                {"trials", plan.budget_int("trials")},
-                                {"environments", plan.environments},
-                                {"final_trials", 0}};
+    toml::table evolution{{"seed", static_cast<int64_t>(plan.seed >> 1)},
+                          {"generations", plan.budget_int("generations")},
+                          {"robots", plan.robots},
+                          {"distributions", distributions},
+                          {"trials", plan.budget_int("trials")},
+                          {"environments", plan.environments},
+                          {"final_trials", 0}};
+    // Only when on, so that a run without it keeps the configuration text its checkpoint holds.
+    if (plan.budget_int("champion_candidates") > 0) {
+      evolution.insert("champion_candidates", plan.budget_int("champion_candidates"));
+      evolution.insert("held_out_trials", plan.budget_int("held_out_trials"));
+    }
     const toml::table config{
         {"evolution", evolution},
         {"neat", toml::table{{"population_size", plan.budget_int("population")}}},
@@ -52,8 +61,8 @@ class NeatfaTrainer final : public Trainer {
     auto config = read_neatfa_evolution_config(read_file(r.config_file), r.config_file);
     if (r.seed) {
       // The seed is part of what a checkpoint must match: it heads the text.
-      config = read_neatfa_evolution_config(
-          fmt::format("# --seed {}\n{}", *r.seed, config.text), r.config_file);
+      config = read_neatfa_evolution_config(fmt::format("# --seed {}\n{}", *r.seed, config.text),
+                                            r.config_file);
       config.seed = *r.seed;
     }
     return outcome(run_neatfa_evolution(config, r.out, backend, r.resume));

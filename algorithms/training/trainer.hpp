@@ -42,9 +42,9 @@ struct TrainingPlan {
   uint64_t seed = 0;
   int robots = 0;
   std::vector<std::string> distributions;
-  std::string environments = "fresh";  // "fresh" | "fixed" (trainers that support both)
+  std::string environments = "fresh";  // "fresh" | "fixed" | "common" (trainers that support them)
   BudgetValues budget;
-  toml::table world;  // the experiment's [world] table, with the scale's trial length
+  toml::table world;    // the experiment's [world] table, with the scale's trial length
   std::string command;  // how the experiment was run, for the artifact's comment
 
   int budget_int(const std::string& key) const { return static_cast<int>(budget.at(key)); }

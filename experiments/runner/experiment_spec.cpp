@@ -87,7 +87,7 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
     check_distribution_names(t, "distributions", c.distributions, s.world);
     t.get("per_distribution", c.per_distribution);
     t.get("robots", c.robots, 1, kMaxRobots);
-    t.get_choice("environments", c.environments, {"fresh", "fixed"});
+    t.get_choice("environments", c.environments, {"fresh", "fixed", "common"});
     t.get("file", c.file);
     c.settings = read_settings(t);
     t.finish();

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -221,6 +222,57 @@ TEST(BeyondThePaper, Experiment5EvaluatesEveryNewCondition) {
   const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/generalisation.py ";
   EXPECT_EQ(std::system((script + out.string() + " >/dev/null").c_str()), 0);
   fs::remove_all(out);
+}
+
+// An experiment's NeatFA controller can train with common environments and held-out champion
+// selection (scale keys neatfa_champion_candidates, neatfa_held_out_trials): its
+// generations.csv then reports the held-out scores, and the chosen champion is the best of them.
+TEST(ExperimentFiles, NeatfaTrainsWithHeldOutSelectionWhenTheScaleAsks) {
+  const fs::path dir = scratch("held-out-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_file_atomically(dir / "e.toml", R"([experiment]
+name = "held-out"
+seed = 3
+[scales.smoke]
+neatfa_population = 6
+neatfa_generations = 3
+neatfa_trials = 1
+neatfa_champion_candidates = 2
+neatfa_held_out_trials = 2
+eval_trials = 1
+duration_s = 20
+[[controller]]
+name = "nf"
+algorithm = "neatfa"
+train = "evolve"
+distributions = ["random"]
+robots = [2]
+environments = "common"
+[[evaluation]]
+label = "main"
+controllers = ["nf"]
+distributions = ["random"]
+robots = [2]
+)");
+  const std::string cmd =
+      fmt::format("FORAGE_QUIET=1 {} experiment {} --scale smoke -j 1 --out {}", FORAGE_BINARY,
+                  (dir / "e.toml").string(), (dir / "out").string());
+  ASSERT_EQ(std::system((cmd + " >/dev/null").c_str()), 0);
+  const fs::path trained = dir / "out" / "controllers" / "nf-random-2";
+  const auto rows = read_csv(trained / "generations.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const auto& header = rows[0];
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t best = column("held_out_best"), champion = column("champion_held_out");
+  double top = -1;
+  for (std::size_t g = 1; g < rows.size(); ++g) top = std::max(top, std::stod(rows[g][best]));
+  EXPECT_EQ(std::stod(rows.back()[champion]), top);
+  fs::remove_all(dir);
 }
 
 // scripts/regenerate-results: every step listed in dependency order, a dry run prints the
