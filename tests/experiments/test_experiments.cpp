@@ -275,6 +275,44 @@ robots = [2]
   fs::remove_all(dir);
 }
 
+// The training evaluations (trials) one controller of `c` costs at a scale: NeatFA's
+// population x generations x trials per genome (per distribution with fixed environments),
+// plus the held-out scores of the champion candidates; a tuner's population x generations x
+// trials.
+double training_trials(const ControllerSpec& c, const Budget& b) {
+  const BudgetValues& v = b.training.at(c.algorithm);
+  if (c.algorithm != "neatfa") return v.at("population") * v.at("generations") * v.at("trials");
+  const double distributions =
+      c.per_distribution ? 1.0 : static_cast<double>(c.distributions.size());
+  const double per_genome = v.at("trials") * (c.environments == "fixed" ? distributions : 1.0);
+  return v.at("generations") *
+         (v.at("population") * per_genome +
+          v.at("champion_candidates") * v.at("held_out_trials") * distributions);
+}
+
+// Issue 21's rule for the `tenth` scale: every trained controller of experiments 1-3 costs at
+// most a tenth of the training evaluations it costs at the paper's scale.
+TEST(ExperimentFiles, TheTenthScaleSpendsAtMostATenthOfThePapersEvaluations) {
+  for (const char* name : {"experiment1", "experiment2", "experiment3"}) {
+    const ExperimentSpec spec =
+        load_experiment(std::string(FORAGE_SOURCE_DIR) + "/experiments/" + name + ".toml");
+    int trained = 0;
+    for (const ControllerSpec& c : spec.controllers) {
+      if (c.train != "evolve") continue;
+      ++trained;
+      const double paper = training_trials(c, budget_of(spec, "paper"));
+      const double tenth = training_trials(c, budget_of(spec, "tenth"));
+      EXPECT_LE(tenth, paper / 10) << name << " / " << c.name;
+      EXPECT_GT(tenth, paper / 20) << name << " / " << c.name << ": far below the allowance";
+      if (c.algorithm == "neatfa") {
+        EXPECT_GT(budget_of(spec, "tenth").training.at("neatfa").at("champion_candidates"), 0)
+            << name << ": NeatFA's champion is chosen on held-out environments";
+      }
+    }
+    EXPECT_GT(trained, 0) << name;
+  }
+}
+
 // scripts/regenerate-results: every step listed in dependency order, a dry run prints the
 // commands without running any or writing its state file, an unknown step is one error line.
 TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
