@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include "algorithms/neatfa/neatfa_evolution.hpp"
+#include "arena/observation.hpp"
 #include "common/atomic_file.hpp"
+#include "common/error.hpp"
 #include "common/limits.hpp"
+#include "common/toml_reader.hpp"
 
 namespace forage {
 namespace fs = std::filesystem;
@@ -32,6 +35,25 @@ class NeatfaTrainer final : public Trainer {
   bool trains_on_several_distributions() const override { return true; }
   std::string artifact() const override { return "champion.json"; }
   std::string artifact_setting() const override { return "genome"; }
+  std::string settings_table() const override { return "neat"; }
+
+  // Any [neat] setting of forage evolve (docs/neat.md) but the ones the experiment decides.
+  void check_trainer_settings(const toml::table& settings,
+                              const std::string& where) const override {
+    for (const char* fixed : {"population_size", "inputs", "outputs"}) {
+      if (settings.contains(fixed)) {
+        fail(
+            "{}: neat.{}: set by the experiment (the scale's neatfa_population; NeatFA's 16 "
+            "inputs and 3 outputs)",
+            where, fixed);
+      }
+    }
+    TomlReader r = TomlReader::from_table(settings, where + ": neat");
+    neat::Config c;
+    c.inputs = static_cast<int>(kNeatInputCount);
+    c.outputs = 3;
+    neat::read_config(r, c);
+  }
 
   TrainOutcome train(const TrainingPlan& plan, const fs::path& dir, EvaluationBackend& backend,
                      bool resume) const override {
@@ -49,10 +71,9 @@ class NeatfaTrainer final : public Trainer {
       evolution.insert("champion_candidates", plan.budget_int("champion_candidates"));
       evolution.insert("held_out_trials", plan.budget_int("held_out_trials"));
     }
-    const toml::table config{
-        {"evolution", evolution},
-        {"neat", toml::table{{"population_size", plan.budget_int("population")}}},
-        {"world", plan.world}};
+    toml::table neat{{"population_size", plan.budget_int("population")}};
+    for (const auto& [key, value] : plan.trainer_settings) neat.insert(key, value);
+    const toml::table config{{"evolution", evolution}, {"neat", neat}, {"world", plan.world}};
     const auto c = read_neatfa_evolution_config(toml_text(config), (dir / "config.toml").string());
     return outcome(run_neatfa_evolution(c, dir, backend, resume));
   }

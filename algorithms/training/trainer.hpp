@@ -44,8 +44,9 @@ struct TrainingPlan {
   std::vector<std::string> distributions;
   std::string environments = "fresh";  // "fresh" | "fixed" | "common" (trainers that support them)
   BudgetValues budget;
-  toml::table world;    // the experiment's [world] table, with the scale's trial length
-  std::string command;  // how the experiment was run, for the artifact's comment
+  toml::table world;             // the experiment's [world] table, with the scale's trial length
+  std::string command;           // how the experiment was run, for the artifact's comment
+  toml::table trainer_settings;  // the controller's own table for its trainer (settings_table)
 
   int budget_int(const std::string& key) const { return static_cast<int>(budget.at(key)); }
 };
@@ -69,6 +70,12 @@ class Trainer {
   virtual bool trains_on_several_distributions() const = 0;
   virtual std::string artifact() const = 0;
   virtual std::string artifact_setting() const = 0;
+  // The key of a table an experiment's controller may give this trainer (NeatFA: "neat", its
+  // NEAT settings), or empty for none; check_trainer_settings rejects a bad one when the
+  // experiment file is read, naming `where`, not when training starts.
+  virtual std::string settings_table() const { return ""; }
+  virtual void check_trainer_settings(const toml::table& /*settings*/,
+                                      const std::string& /*where*/) const {}
 
   virtual TrainOutcome train(const TrainingPlan& plan, const std::filesystem::path& dir,
                              EvaluationBackend& backend, bool resume) const = 0;

@@ -13,6 +13,12 @@ namespace forage {
 namespace {
 using nlohmann::json;
 
+json toml_as_json(const toml::table& t) {
+  std::ostringstream text;
+  text << toml::json_formatter{t};
+  return json::parse(text.str());
+}
+
 json controller_json(const ControllerSpec& c) {
   return {{"name", c.name},
           {"algorithm", c.algorithm},
@@ -22,7 +28,8 @@ json controller_json(const ControllerSpec& c) {
           {"robots", c.robots},
           {"environments", c.environments},
           {"file", c.file},
-          {"settings", c.settings}};
+          {"settings", c.settings},
+          {"trainer_settings", toml_as_json(c.trainer_settings)}};
 }
 
 json evaluation_json(const EvaluationSpec& e) {

@@ -51,6 +51,7 @@ struct Variant {
   fs::path dir;      // evolved: the training folder
   std::string file;  // train = file
   std::map<std::string, std::string> settings;
+  toml::table trainer_settings;
 };
 
 uint64_t name_hash(const std::string& s) {
@@ -71,6 +72,7 @@ std::vector<Variant> variants_of(const ControllerSpec& c, const fs::path& contro
   base.train = c.train;
   base.environments = c.environments;
   base.settings = c.settings;
+  base.trainer_settings = c.trainer_settings;
   if (c.train != "evolve") {
     base.id = c.name;
     base.file = c.file;
@@ -113,7 +115,8 @@ ExperimentOutcome train_variant(const ExperimentSpec& spec, const Budget& b, con
                           v.environments,
                           b.training.at(v.algorithm),
                           world_table(spec, b),
-                          fmt::format("forage experiment {} (variant {})", spec.source, v.id)};
+                          fmt::format("forage experiment {} (variant {})", spec.source, v.id),
+                          v.trainer_settings};
   const bool resume = fs::exists(v.dir / "checkpoint.json");
   if (!resume) fs::remove_all(v.dir);
   return find_trainer(v.algorithm)->train(plan, v.dir, backend, resume) == TrainOutcome::finished

@@ -90,8 +90,14 @@ ExperimentSpec parse_experiment(const std::string& text, const std::string& sour
     t.get_choice("environments", c.environments, {"fresh", "fixed", "common"});
     t.get("file", c.file);
     c.settings = read_settings(t);
-    t.finish();
     const Trainer* trainer = find_trainer(c.algorithm);
+    if (trainer && !trainer->settings_table().empty() && t.has(trainer->settings_table())) {
+      TomlReader own = t.table(trainer->settings_table());
+      c.trainer_settings = own.raw();
+      trainer->check_trainer_settings(c.trainer_settings,
+                                      fmt::format("{}: controller '{}'", source, c.name));
+    }
+    t.finish();
     if (c.train == "evolve") {
       if (!trainer) {
         t.error("train", fmt::format("{} has no trainer (trainable: {})", c.algorithm,

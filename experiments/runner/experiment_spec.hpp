@@ -6,7 +6,8 @@
 //   [scales.NAME] eval_trials, duration_s, and each trainer's budget keys as
 //                 <algorithm>_<key> (neatfa_population, cpfa_trials, ...)   (any subset)
 //   [[controller]] name, algorithm, train = "evolve" | "none" | "file", distributions,
-//                 per_distribution, robots, environments ("fresh" | "fixed"), file, settings
+//                 per_distribution, robots, environments ("fresh" | "fixed" | "common"),
+//                 file, settings, and the trainer's own table (NeatFA: neat = { ... })
 //   [[evaluation]] label, controllers, distributions, robots, at_training_size,
 //                 from_experiment, settings, world (world settings for its trials alone)
 //   [world]       any world setting (arena/config.hpp)
@@ -37,6 +38,7 @@ struct ControllerSpec {
   std::string environments = "fresh";
   std::string file;  // train = "file": the genome or parameter file
   std::map<std::string, std::string> settings;
+  toml::table trainer_settings;  // its trainer's own table (NeatFA: neat = { ... })
 };
 
 struct EvaluationSpec {

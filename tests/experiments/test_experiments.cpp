@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -272,6 +273,63 @@ robots = [2]
   double top = -1;
   for (std::size_t g = 1; g < rows.size(); ++g) top = std::max(top, std::stod(rows[g][best]));
   EXPECT_EQ(std::stod(rows.back()[champion]), top);
+  fs::remove_all(dir);
+}
+
+// A NeatFA controller's own `neat` table reaches its evolution (here the dense start), and a
+// bad one is refused when the file is read, before anything is trained or written.
+TEST(ExperimentFiles, ANeatfaControllersNeatTableReachesItsEvolution) {
+  const fs::path dir = scratch("neat-table-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string experiment = R"([experiment]
+name = "neat-table"
+seed = 3
+[scales.smoke]
+neatfa_population = 6
+neatfa_generations = 2
+neatfa_trials = 1
+eval_trials = 1
+duration_s = 20
+[[controller]]
+name = "nf"
+algorithm = "neatfa"
+train = "evolve"
+distributions = ["random"]
+robots = [2]
+neat = { initial_topology = "random_hidden", add_node_prob = 0.05 }
+[[evaluation]]
+label = "main"
+controllers = ["nf"]
+distributions = ["random"]
+robots = [2]
+)";
+  write_file_atomically(dir / "e.toml", experiment);
+  const auto run = [&](const std::string& file, const std::string& out) {
+    return testing::run_forage(fmt::format("experiment {} --scale smoke -j 1 --out {}",
+                                           (dir / file).string(), (dir / out).string()));
+  };
+  const auto good = run("e.toml", "out");
+  ASSERT_EQ(good.status, 0) << good.err;
+  const std::string config = read_file(dir / "out" / "controllers" / "nf-random-2" / "config.toml");
+  EXPECT_NE(config.find("initial_topology = 'random_hidden'"), std::string::npos) << config;
+  EXPECT_NE(config.find("population_size = 6"), std::string::npos) << config;
+
+  const std::map<std::string, std::pair<std::string, std::string>> bad = {
+      {"value", {"initial_topology = \"random_hidden\"", "initial_topology = \"everything\""}},
+      {"fixed", {"add_node_prob = 0.05", "population_size = 40"}},
+      {"algorithm", {"algorithm = \"neatfa\"", "algorithm = \"cpfa\""}},
+  };
+  for (const auto& [name, edit] : bad) {
+    std::string text = experiment;
+    text.replace(text.find(edit.first), edit.first.size(), edit.second);
+    write_file_atomically(dir / (name + ".toml"), text);
+    const auto r = run(name + ".toml", "bad-" + name);
+    EXPECT_EQ(r.status, 2) << name << "\n" << r.err;
+    EXPECT_EQ(r.err.rfind("forage: error: ", 0), 0u) << name << "\n" << r.err;
+    EXPECT_NE(r.err.find(name + ".toml"), std::string::npos) << name << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir / ("bad-" + name))) << name;
+  }
   fs::remove_all(dir);
 }
 
