@@ -225,6 +225,20 @@ TEST(BeyondThePaper, Experiment5EvaluatesEveryNewCondition) {
   fs::remove_all(out);
 }
 
+// A tiny experiment: one NeatFA controller evolved for 3 generations at 2 robots on random and
+// evaluated there; `scale` and `controller` add lines to its smoke scale and its controller.
+std::string tiny_neatfa_experiment(const std::string& scale, const std::string& controller) {
+  return "[experiment]\nname = \"tiny-neatfa\"\nseed = 3\n[scales.smoke]\n"
+         "neatfa_population = 6\nneatfa_generations = 3\nneatfa_trials = 1\n" +
+         scale +
+         "eval_trials = 1\nduration_s = 20\n[[controller]]\nname = \"nf\"\n"
+         "algorithm = \"neatfa\"\ntrain = \"evolve\"\ndistributions = [\"random\"]\n"
+         "robots = [2]\n" +
+         controller +
+         "[[evaluation]]\nlabel = \"main\"\ncontrollers = [\"nf\"]\n"
+         "distributions = [\"random\"]\nrobots = [2]\n";
+}
+
 // An experiment's NeatFA controller can train with common environments and held-out champion
 // selection (scale keys neatfa_champion_candidates, neatfa_held_out_trials): its
 // generations.csv then reports the held-out scores, and the chosen champion is the best of them.
@@ -232,30 +246,9 @@ TEST(ExperimentFiles, NeatfaTrainsWithHeldOutSelectionWhenTheScaleAsks) {
   const fs::path dir = scratch("held-out-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  write_file_atomically(dir / "e.toml", R"([experiment]
-name = "held-out"
-seed = 3
-[scales.smoke]
-neatfa_population = 6
-neatfa_generations = 3
-neatfa_trials = 1
-neatfa_champion_candidates = 2
-neatfa_held_out_trials = 2
-eval_trials = 1
-duration_s = 20
-[[controller]]
-name = "nf"
-algorithm = "neatfa"
-train = "evolve"
-distributions = ["random"]
-robots = [2]
-environments = "common"
-[[evaluation]]
-label = "main"
-controllers = ["nf"]
-distributions = ["random"]
-robots = [2]
-)");
+  write_file_atomically(dir / "e.toml", tiny_neatfa_experiment("neatfa_champion_candidates = 2\n"
+                                                               "neatfa_held_out_trials = 2\n",
+                                                               "environments = \"common\"\n"));
   const std::string cmd =
       fmt::format("FORAGE_QUIET=1 {} experiment {} --scale smoke -j 1 --out {}", FORAGE_BINARY,
                   (dir / "e.toml").string(), (dir / "out").string());
@@ -282,28 +275,8 @@ TEST(ExperimentFiles, ANeatfaControllersNeatTableReachesItsEvolution) {
   const fs::path dir = scratch("neat-table-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string experiment = R"([experiment]
-name = "neat-table"
-seed = 3
-[scales.smoke]
-neatfa_population = 6
-neatfa_generations = 2
-neatfa_trials = 1
-eval_trials = 1
-duration_s = 20
-[[controller]]
-name = "nf"
-algorithm = "neatfa"
-train = "evolve"
-distributions = ["random"]
-robots = [2]
-neat = { initial_topology = "random_hidden", add_node_prob = 0.05 }
-[[evaluation]]
-label = "main"
-controllers = ["nf"]
-distributions = ["random"]
-robots = [2]
-)";
+  const std::string experiment = tiny_neatfa_experiment(
+      "", "neat = { initial_topology = \"random_hidden\", add_node_prob = 0.05 }\n");
   write_file_atomically(dir / "e.toml", experiment);
   const auto run = [&](const std::string& file, const std::string& out) {
     return testing::run_forage(fmt::format("experiment {} --scale smoke -j 1 --out {}",
