@@ -78,6 +78,32 @@ inline CommandResult run_forage(const std::string& args) {
   return r;
 }
 
+// Starts `forage ARGS...` (the built binary) as a child process with FORAGE_QUIET set, its
+// stdout and stderr sent to the files named (empty: inherited); returns its pid, for a test
+// that signals it mid-run. wait_for() collects it.
+inline pid_t start_forage(const std::vector<std::string>& args, const std::string& out_file = "",
+                          const std::string& err_file = "") {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::setenv("FORAGE_QUIET", "1", 1);
+    if (!out_file.empty() && !std::freopen(out_file.c_str(), "w", stdout)) ::_exit(126);
+    if (!err_file.empty() && !std::freopen(err_file.c_str(), "w", stderr)) ::_exit(126);
+    std::vector<char*> argv{const_cast<char*>("forage")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(FORAGE_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Waits for a child; returns its exit status, or minus the signal that ended it.
+inline int wait_for(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
 // Runs `forage ARGS` expecting a user error: status 2 and one line on stderr, starting
 // "forage: error: " and holding `fragment`. Returns the result for further checks.
 inline CommandResult expect_user_error(const std::string& args, const std::string& fragment) {

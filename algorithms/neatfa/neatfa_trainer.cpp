@@ -43,9 +43,9 @@ class NeatfaTrainer final : public Trainer {
     for (const char* fixed : {"population_size", "inputs", "outputs"}) {
       if (settings.contains(fixed)) {
         fail(
-            "{}: neat.{}: set by the experiment (the scale's neatfa_population; NeatFA's 16 "
+            "{}: neat.{}: set by the experiment (the scale's neatfa_population; NeatFA's {} "
             "inputs and 3 outputs)",
-            where, fixed);
+            where, fixed, static_cast<int>(kNeatInputCount));
       }
     }
     TomlReader r = TomlReader::from_table(settings, where + ": neat");

@@ -71,13 +71,14 @@ void compare(const CompareOptions& o) {
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   replace_folder(options.out, out);
   print_table(out / "summary.csv");
+  const std::string folder = out.string();
   std::printf(
       "trials: %s/trials.csv, summary: %s/summary.csv, intervals and rank tests: "
       "%s/statistics.csv\n",
-      o.out.c_str(), o.out.c_str(), o.out.c_str());
+      folder.c_str(), folder.c_str(), folder.c_str());
   if (!o.no_plot) {
-    plot_results({o.out}, "");
-    std::printf("figures: %s/figures/\n", o.out.c_str());
+    plot_results({folder}, "");
+    std::printf("figures: %s/figures/\n", folder.c_str());
   }
 }
 

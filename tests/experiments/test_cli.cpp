@@ -2,7 +2,6 @@
 
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -201,23 +200,14 @@ TEST(Cli, CompareReplacesItsFolderWholeAndAnInterruptedOneLeavesItAsItWas) {
   EXPECT_FALSE(fs::exists(out.string() + ".old"));
   const std::string summary = read_file(out / "summary.csv");
 
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setenv("FORAGE_QUIET", "1", 1);
-    if (!std::freopen("/dev/null", "w", stdout)) ::_exit(126);
-    const std::string o = out.string();
-    ::execl(FORAGE_BINARY, "forage", "compare", "--no-plot", "--threads", "2", "--out", o.c_str(),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = testing::start_forage(
+      {"compare", "--no-plot", "--threads", "2", "--out", out.string()}, "/dev/null");
   const fs::path partial = out.string() + ".partial";
   for (int k = 0; k < 400 && !fs::exists(partial / "manifest.json"); ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   }
   ::kill(pid, SIGINT);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 130);
+  EXPECT_EQ(testing::wait_for(pid), 130);
   EXPECT_EQ(read_file(out / "summary.csv"), summary);
   fs::remove_all(out);
   fs::remove_all(partial);

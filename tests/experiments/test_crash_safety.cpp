@@ -3,7 +3,6 @@
 // leaves a torn file.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -63,31 +62,22 @@ evaluations_per_row = 6
 duration_s = 900
 )";
 
+using testing::start_forage;
+using testing::wait_for;
+
 // Starts `forage evolve ALGORITHM` and returns its pid.
 pid_t start_evolution(const char* algorithm, const fs::path& config, const fs::path& out,
                       bool resume) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setenv("FORAGE_QUIET", "1", 1);
-    const std::string c = config.string(), o = out.string();
-    ::execl(FORAGE_BINARY, "forage", "evolve", algorithm, "--config", c.c_str(), "--out", o.c_str(),
-            "--threads", "2", resume ? "--resume" : static_cast<char*>(nullptr),
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  return pid;
+  std::vector<std::string> args{"evolve", algorithm,    "--config",  config.string(),
+                                "--out",  out.string(), "--threads", "2"};
+  if (resume) args.push_back("--resume");
+  return start_forage(args);
 }
 
 // A tuned file records the command that made it, --out folder included.
 std::string without_command_line(const std::string& text) {
   const std::size_t at = text.find("# command: ");
   return at == std::string::npos ? text : text.substr(0, at) + text.substr(text.find('\n', at));
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
 void expect_kills_change_nothing(const char* algorithm, const char* config_text,
@@ -163,15 +153,9 @@ TEST(CrashSafety, AnInterruptedRunPrintsTheCommandThatResumesIt) {
                            "distributions = [\"semi-clustered\"]\ntrials = 2\n"
                            "[neat]\npopulation_size = 16\n[world]\nduration_s = 60\n";
   const fs::path out = root / "run";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::setenv("FORAGE_QUIET", "1", 1);
-    const std::string c = config.string(), o = out.string(), err = (root / "stderr").string();
-    if (!std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
-    ::execl(FORAGE_BINARY, "forage", "evolve", "neatfa", "--config", c.c_str(), "--out", o.c_str(),
-            "--seed", "7", "--threads", "2", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = start_forage({"evolve", "neatfa", "--config", config.string(), "--out",
+                                  out.string(), "--seed", "7", "--threads", "2"},
+                                 "", (root / "stderr").string());
   for (int k = 0; k < 200 && !fs::exists(out / "checkpoint.json"); ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }

@@ -249,10 +249,10 @@ TEST(ExperimentFiles, NeatfaTrainsWithHeldOutSelectionWhenTheScaleAsks) {
   write_file_atomically(dir / "e.toml", tiny_neatfa_experiment("neatfa_champion_candidates = 2\n"
                                                                "neatfa_held_out_trials = 2\n",
                                                                "environments = \"common\"\n"));
-  const std::string cmd =
-      fmt::format("FORAGE_QUIET=1 {} experiment {} --scale smoke -j 1 --out {}", FORAGE_BINARY,
-                  (dir / "e.toml").string(), (dir / "out").string());
-  ASSERT_EQ(std::system((cmd + " >/dev/null").c_str()), 0);
+  const auto run =
+      testing::run_forage(fmt::format("experiment {} --scale smoke -j 1 --out {}",
+                                      (dir / "e.toml").string(), (dir / "out").string()));
+  ASSERT_EQ(run.status, 0) << run.err;
   const fs::path trained = dir / "out" / "controllers" / "nf-random-2";
   const auto rows = read_csv(trained / "generations.csv");
   ASSERT_EQ(rows.size(), 4u);
