@@ -141,6 +141,100 @@ TEST_F(Experiments, PlotScriptDrawsTheFigures) {
   }
 }
 
+// Synthetic experiments 1-3 with known numbers, for results/claims.py: three trials a group at
+// percents base + 0, 1, 2 (so the mean is base + 1 and the sd 1).
+fs::path synthetic_experiments(const fs::path& root) {
+  const int sizes[] = {2, 4, 6, 8, 10, 15, 20, 25, 30};
+  const char* const distributions[] = {"random", "semi-clustered", "clustered"};
+  std::map<std::string, std::string> trials;
+  auto group = [&](const std::string& experiment, const std::string& label,
+                   const std::string& algorithm, const std::string& controller,
+                   const std::string& trained_on, int trained_robots,
+                   const std::string& evaluated_on, int robots, double base) {
+    for (int t = 0; t < 3; ++t) {
+      trials[experiment] +=
+          fmt::format("{},{},{},{},{},{},{},{},{},1,1,{},1,1\n", experiment, label, algorithm,
+                      controller, trained_on, trained_robots, evaluated_on, robots, t, base + t);
+    }
+  };
+  for (int n : sizes) {
+    group("experiment1", "main", "neatfa", fmt::format("neatfa-semi-clustered-{}", n),
+          "semi-clustered", n, "semi-clustered", n, n);
+    group("experiment1", "main", "cpfa", fmt::format("cpfa-semi-clustered-{}", n), "semi-clustered",
+          n, "semi-clustered", n, 2 * n);
+    group("experiment1", "main", "ddsa", "ddsa", "-", 0, "semi-clustered", n, 50 - std::abs(n - 8));
+    for (const char* label : {"experiment1-with-pheromones", "experiment1-no-pheromones"}) {
+      group("experiment2", label, "neatfa", fmt::format("neatfa-semi-clustered-{}", n),
+            "semi-clustered", n, "semi-clustered", n, label[12] == 'w' ? 20 : 1);
+    }
+    for (const char* d : distributions) {
+      group("experiment3", "main", "neatfa", "neatfa-general-random+semi-clustered+clustered-6",
+            "random+semi-clustered+clustered", 6, d, n, n + 5 + (d[0] == 'r'));
+    }
+  }
+  for (const char* d : distributions) {
+    for (const char* label : {"main", "no-pheromones"}) {
+      group("experiment2", label, "neatfa", fmt::format("neatfa-{}-6", d), d, 6, d, 6,
+            label[0] == 'm' ? 10 : 0.5);
+    }
+  }
+  for (const auto& [experiment, rows] : trials) {
+    fs::create_directories(root / experiment);
+    write_file_atomically(root / experiment / "trials.csv",
+                          "experiment,label,algorithm,controller,trained_on,trained_robots,"
+                          "evaluated_on,robots,trial,trial_seed,seeds_collected,percent,fitness,"
+                          "fitness_percent\n" +
+                              rows);
+    EXPECT_EQ(testing::run_forage("stats " + (root / experiment).string()).status, 0);
+  }
+  const fs::path champion = root / "experiment3" / "controllers" /
+                            "neatfa-general-random+semi-clustered+clustered-6" / "champion.json";
+  fs::create_directories(champion.parent_path());
+  write_file_atomically(champion, R"({"nodes": [{"id": 0, "type": "input"}, {"id": 1, "type":
+      "hidden"}, {"id": 2, "type": "output"}], "connections": [{"from": 0, "to": 1, "enabled":
+      true}, {"from": 1, "to": 2, "enabled": false}]})");
+  return root;
+}
+
+// results/claims.py: one row per claim, each number the one its CSVs hold (experiment 1's
+// summary, the cross-experiment rows from `forage stats --against` on the main evaluations);
+// a missing experiment is one error line with status 2 and no file.
+TEST(BeyondThePaper, ClaimsTableComesFromTheCsvs) {
+  const fs::path root = synthetic_experiments(scratch("claims-" + std::to_string(::getpid())));
+  const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/claims.py";
+  const fs::path out = root / "claims.md";
+  ASSERT_EQ(std::system(fmt::format("{} {} --forage {} --out {} >/dev/null", script, root.string(),
+                                    FORAGE_BINARY, out.string())
+                            .c_str()),
+            0);
+  const std::string md = read_file(out);
+  int rows = 0;
+  for (std::size_t at = md.find("\n| "); at != std::string::npos; at = md.find("\n| ", at + 1)) {
+    ++rows;
+  }
+  EXPECT_EQ(rows, 1 + 19) << md;  // the header and 19 claims
+  for (const char* expected :
+       {"| NeatFA (exp. 1) at 2 robots | 9.7 % | 3.0 ± 1.0 % [0.5, 5.5] | not met (-6.7 points)",
+        "| NeatFA / DDSA at 8 robots (goal: at least half) | 53.7 % | 17.6 % (9.0 / 51.0) |",
+        "| DDSA falls off beyond 15 robots (nest crowding) | yes | peak 51.0 % at 8 robots, "
+        "29.0 % at 30 | met |",
+        "at 30 robots | comparable | 36.0 against 61.0 %: -25.0 [",
+        "(6 robots, on random) | yes | 13.0 against 11.0 %: +2.0 [",
+        "best on random at 9 of 9 sizes | met |",
+        "| 9 of 12 controller-distribution pairs; share kept 0.10 to 0.14 | mostly |",
+        "| 3 nodes (1 hidden), 1 enabled connections |"}) {
+    EXPECT_NE(md.find(expected), std::string::npos) << expected << "\n" << md;
+  }
+  fs::remove_all(root / "experiment2");
+  const fs::path none = root / "none.md";
+  EXPECT_EQ(WEXITSTATUS(std::system(fmt::format("{} {} --forage {} --out {} 2>/dev/null", script,
+                                                root.string(), FORAGE_BINARY, none.string())
+                                        .c_str())),
+            2);
+  EXPECT_FALSE(fs::exists(none));
+  fs::remove_all(root);
+}
+
 TEST(ExperimentResume, InterruptedRunResumesToTheSameCsvs) {
   const fs::path whole = scratch("whole"), parts = scratch("parts");
   ASSERT_EQ(run("experiment3.toml", whole), ExperimentOutcome::finished);
@@ -546,9 +640,11 @@ TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
     at = found;
   }
   ASSERT_EQ(
-      std::system((script + " --dry-run --only compare experiment1 > " + listed.string()).c_str()),
+      std::system(
+          (script + " --dry-run --only compare experiment1 figures > " + listed.string()).c_str()),
       0);
   const std::string dry = read_file(listed);
+  EXPECT_NE(dry.find("results/claims.py --forage"), std::string::npos) << dry;
   EXPECT_NE(dry.find("compare --out results/compare"), std::string::npos) << dry;
   EXPECT_NE(dry.find("experiments/experiment1.toml --scale tenth"), std::string::npos) << dry;
   EXPECT_EQ(fs::exists(state), had_state);
