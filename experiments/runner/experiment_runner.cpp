@@ -124,20 +124,20 @@ ExperimentOutcome train_variant(const ExperimentSpec& spec, const Budget& b, con
              : ExperimentOutcome::interrupted;
 }
 
-// The algorithm settings a variant is evaluated with; files by absolute path, so that any
-// process (an MPI rank started elsewhere) finds them.
+// The file a trained variant is evaluated from (its genome or parameter set), by absolute path,
+// so that any process (an MPI rank started elsewhere) finds it.
+fs::path artifact_path(const Variant& v) {
+  if (v.train == "evolve") return fs::absolute(v.dir / find_trainer(v.algorithm)->artifact());
+  return fs::absolute(fs::path(v.file).is_absolute() ? fs::path(v.file)
+                                                     : fs::path(FORAGE_SOURCE_DIR) / v.file);
+}
+
+// The algorithm settings a variant is evaluated with.
 std::map<std::string, std::string> settings_of(const Variant& v, const EvaluationSpec& e) {
   std::map<std::string, std::string> s = v.settings;
   for (const auto& [k, val] : e.settings) s[k] = val;
   if (v.train == "none") return s;
-  const Trainer* trainer = find_trainer(v.algorithm);  // the spec checked that there is one
-  if (v.train == "evolve") {
-    s[trainer->artifact_setting()] = fs::absolute(v.dir / trainer->artifact()).string();
-  } else {
-    const fs::path file =
-        fs::path(v.file).is_absolute() ? fs::path(v.file) : fs::path(FORAGE_SOURCE_DIR) / v.file;
-    s[trainer->artifact_setting()] = fs::absolute(file).string();
-  }
+  s[find_trainer(v.algorithm)->artifact_setting()] = artifact_path(v).string();
   return s;
 }
 
@@ -332,7 +332,24 @@ struct ExperimentPlan {
   WorldConfig world;  // with the scale's trial length
   std::vector<Variant> variants;
   std::vector<Group> groups;
+  std::map<std::string, std::string> imported;  // imported_fingerprints(groups)
 };
+
+// Another experiment's controllers this run evaluates, "experiment/variant" -> a fingerprint of
+// the file each was evaluated from: the run is stale for a controller whose file has changed
+// since (that experiment run again).
+std::map<std::string, std::string> imported_fingerprints(const std::vector<Group>& groups) {
+  std::map<std::string, std::string> out;
+  for (const Group& g : groups) {
+    const std::string& from = g.evaluation->from_experiment;
+    if (from.empty() || g.variant.train == "none") continue;
+    const std::string key = from + "/" + g.variant.id;
+    if (!out.contains(key)) {
+      out[key] = fmt::format("{:016x}", name_hash(read_file(artifact_path(g.variant))));
+    }
+  }
+  return out;
+}
 
 // Stage 1. Everything read from elsewhere is read here, before anything is written, so that a
 // bad file leaves the output folder as it was: other experiments' manifests, then every
@@ -388,7 +405,32 @@ ExperimentPlan plan_experiment(const ExperimentSpec& spec, const ExperimentOptio
              e.from_experiment.empty() ? spec.name : e.from_experiment);
     }
   }
+  plan.imported = imported_fingerprints(plan.groups);
   return plan;
+}
+
+// A resumed run whose imported controllers changed since it evaluated them (experiment 1 run
+// again under experiment 2) drops those groups' files, so that they are evaluated again; a run
+// that recorded no fingerprints (made before they were) counts as changed. True if any did.
+bool drop_stale_imports(const ExperimentPlan& plan, const fs::path& out) {
+  const fs::path manifest = out / "manifest.json";
+  if (plan.imported.empty() || !fs::exists(manifest)) return false;
+  const auto j = nlohmann::json::parse(read_file(manifest), nullptr, false);
+  const auto recorded = j.is_object() && j.contains("imported") && j["imported"].is_object()
+                            ? j["imported"]
+                            : nlohmann::json::object();
+  bool any = false;
+  for (const auto& [key, fingerprint] : plan.imported) {
+    if (recorded.contains(key) && recorded[key] == fingerprint) continue;
+    std::fprintf(stderr, "forage: %s %s: evaluating it again\n", key.c_str(),
+                 recorded.contains(key) ? "has changed since this run evaluated it"
+                                        : "is not fingerprinted in this run's manifest");
+    for (const Group& g : plan.groups) {
+      if (g.evaluation->from_experiment + "/" + g.variant.id == key) fs::remove(g.file);
+    }
+    any = true;
+  }
+  return any;
 }
 
 // Stage 2 (after prepare_folder): the manifest of a run begun, finished = false.
@@ -415,6 +457,7 @@ ordered_json start_manifest(const ExperimentSpec& spec, const ExperimentOptions&
   ordered_json variants_json = ordered_json::array();
   for (const auto& v : plan.variants) variants_json.push_back(variant_json(v, o.out));
   manifest["variants"] = variants_json;
+  if (!plan.imported.empty()) manifest["imported"] = plan.imported;
   write_file_atomically(o.out / "manifest.json", manifest.dump(2) + "\n");
   return manifest;
 }
@@ -498,7 +541,9 @@ ExperimentOutcome run_experiment(const ExperimentSpec& spec, const ExperimentOpt
                                  EvaluationBackend& backend) {
   register_job_kinds();
   const ExperimentPlan plan = plan_experiment(spec, o);
-  if (!prepare_folder(spec, o)) return ExperimentOutcome::complete;
+  const bool unfinished = prepare_folder(spec, o);
+  const bool stale = o.resume && !o.force && drop_stale_imports(plan, o.out);
+  if (!unfinished && !stale) return ExperimentOutcome::complete;
   const auto start = std::chrono::steady_clock::now();
   const ordered_json manifest = start_manifest(spec, o, plan, backend);
   if (train_variants(spec, plan, backend) == ExperimentOutcome::interrupted ||

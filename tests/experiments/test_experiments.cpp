@@ -235,6 +235,49 @@ TEST(BeyondThePaper, ClaimsTableComesFromTheCsvs) {
   fs::remove_all(root);
 }
 
+// Experiment 2 evaluates experiment 1's controllers. When one of them changes after experiment
+// 2 ran (experiment 1 run again), --resume evaluates that controller's groups again and keeps
+// every other file; unchanged, --resume has nothing to do.
+TEST(ExperimentResume, ChangedImportedControllerIsEvaluatedAgain) {
+  const fs::path root = scratch("imports-" + std::to_string(::getpid()));
+  ASSERT_EQ(run("experiment1.toml", root / "experiment1"), ExperimentOutcome::finished);
+  ASSERT_EQ(run("experiment2.toml", root / "experiment2"), ExperimentOutcome::finished);
+  EXPECT_EQ(run("experiment2.toml", root / "experiment2", true), ExperimentOutcome::complete);
+  // A sentinel in two groups' files: only the changed controller's is evaluated again.
+  const fs::path evaluations = root / "experiment2" / "evaluations";
+  const fs::path changed = evaluations /
+                           "experiment1-with-pheromones__neatfa-semi-clustered-2__"
+                           "semi-clustered__2.csv",
+                 kept = evaluations /
+                        "experiment1-with-pheromones__neatfa-semi-clustered-4__"
+                        "semi-clustered__4.csv";
+  auto with_sentinel = [](const std::string& csv) {
+    std::string out;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) {
+      const std::size_t cut = line.rfind(',', line.rfind(',', line.rfind(',') - 1) - 1);
+      out += line.substr(0, cut) + ",77.000000,1,1.000000\n";
+    }
+    return out;
+  };
+  write_file_atomically(changed, with_sentinel(read_file(changed)));
+  write_file_atomically(kept, with_sentinel(read_file(kept)));
+  const fs::path controllers = root / "experiment1" / "controllers";
+  fs::copy_file(controllers / "neatfa-semi-clustered-4" / "champion.json",
+                controllers / "neatfa-semi-clustered-2" / "champion.json",
+                fs::copy_options::overwrite_existing);
+  const std::string trained =
+      read_file(root / "experiment2" / "controllers" / "neatfa-random-6" / "champion.json");
+  ASSERT_EQ(run("experiment2.toml", root / "experiment2", true), ExperimentOutcome::finished);
+  EXPECT_EQ(read_file(changed).find(",77.000000,"), std::string::npos) << read_file(changed);
+  EXPECT_NE(read_file(kept).find(",77.000000,"), std::string::npos) << read_file(kept);
+  EXPECT_NE(read_file(root / "experiment2" / "trials.csv").find(",77.000000,"), std::string::npos);
+  EXPECT_EQ(read_file(root / "experiment2" / "controllers" / "neatfa-random-6" / "champion.json"),
+            trained);
+  EXPECT_EQ(run("experiment2.toml", root / "experiment2", true), ExperimentOutcome::complete);
+  fs::remove_all(root);
+}
+
 TEST(ExperimentResume, InterruptedRunResumesToTheSameCsvs) {
   const fs::path whole = scratch("whole"), parts = scratch("parts");
   ASSERT_EQ(run("experiment3.toml", whole), ExperimentOutcome::finished);
