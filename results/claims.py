@@ -19,7 +19,8 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from script_support import ROOT, UserError, run_main, run_tool, write_atomically  # noqa: E402
+from script_support import (FITNESS_PERCENT, ROOT, UserError, run_main, run_tool,  # noqa: E402
+                            write_atomically)
 
 SIZES = [2, 4, 6, 8, 10, 15, 20, 25, 30]
 DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
@@ -202,7 +203,33 @@ def claims(root, forage):
     return rows
 
 
-def report(rows):
+def learning_rows(root):
+    """Each NeatFA controller's champion, held-out fitness percent, at a quarter, half, three
+    quarters and all of its generations, and what the last quarter added. The champion is the
+    best held-out score so far, so the curve never falls; a last quarter that adds under a
+    point says more of the same budget buys little."""
+    rows = []
+    for k in (1, 2, 3):
+        folder = os.path.join(root, f"experiment{k}", "controllers")
+        if not os.path.isdir(folder):
+            continue
+        names = sorted((n for n in os.listdir(folder) if n.startswith("neatfa")),
+                       key=lambda n: [int(t) if t.isdigit() else t for t in n.split("-")])
+        for name in names:
+            path = os.path.join(folder, name, "generations.csv")
+            history = read_csv(path) if os.path.exists(path) else []
+            if not history or "champion_held_out" not in history[0]:
+                continue  # not evolved here, or without held-out selection
+            n = len(history)
+            at = [float(history[max(0, round(n * q) - 1)]["champion_held_out"]) * FITNESS_PERCENT
+                  for q in (0.25, 0.5, 0.75, 1.0)]
+            gain = at[3] - at[2]
+            rows.append(f"| experiment {k} | {name} | {n} | " + " | ".join(f"{v:.1f}" for v in at)
+                        + f" | {gain:+.1f} | {'still rising' if gain >= 1.0 else 'flat'} |")
+    return rows
+
+
+def report(rows, learning):
     return "\n".join([
         "# The paper's claims against experiments 1-3", "",
         "Made by `results/claims.py` from the committed `summary.csv` files, and from `forage "
@@ -210,7 +237,14 @@ def report(rows):
         "different environments). Percent collected, mean ± sd [95 % interval]. Verdicts: a "
         "\"goal\" is issue 21's; *at least* another mean is met when higher, *level* when lower "
         f"without a significant Holm-corrected Mann-Whitney test (p ≥ {ALPHA}), else not met.",
-        "", "| claim | paper | here | verdict | from |", "|---|---|---|---|---|", *rows]) + "\n"
+        "", "| claim | paper | here | verdict | from |", "|---|---|---|---|---|", *rows, "",
+        "## Does more budget help?", "",
+        "Each NeatFA controller's champion on its held-out environments (fitness percent, the "
+        "`champion_held_out` column of its `generations.csv`) at a quarter, half, three quarters "
+        "and all of its generations. The champion is the best held-out score so far, so the "
+        "curve never falls; *flat*: the last quarter added under a point.", "",
+        "| experiment | controller | generations | 1/4 | 1/2 | 3/4 | all | last quarter | |",
+        "|---|---|---|---|---|---|---|---|---|", *learning]) + "\n"
 
 
 def main():
@@ -219,8 +253,8 @@ def main():
     p.add_argument("--forage", default="build/release/experiments/forage")
     p.add_argument("--out")
     a = p.parse_args()
-    text = report(claims(a.dir, os.path.abspath(os.path.join(ROOT, a.forage))
-                         if not os.path.isabs(a.forage) else a.forage))
+    forage = a.forage if os.path.isabs(a.forage) else os.path.join(ROOT, a.forage)
+    text = report(claims(a.dir, forage), learning_rows(a.dir))
     out = a.out or os.path.join(a.dir, "claims.md")
 
     def write(temp):

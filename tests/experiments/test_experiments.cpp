@@ -187,6 +187,14 @@ fs::path synthetic_experiments(const fs::path& root) {
                               rows);
     EXPECT_EQ(testing::run_forage("stats " + (root / experiment).string()).status, 0);
   }
+  // A learning curve whose champion gains 10 fitness percent (76.8 fitness) a generation.
+  std::string generations =
+      "generation,best,mean,species,mean_nodes,mean_connections,evaluations,held_out_best,"
+      "champion_held_out\n";
+  for (int g = 0; g < 8; ++g) generations += fmt::format("{},1,1,1,1,1,1,1,{}\n", g, 76.8 * g);
+  const fs::path curve = root / "experiment1" / "controllers" / "neatfa-semi-clustered-2";
+  fs::create_directories(curve);
+  write_file_atomically(curve / "generations.csv", generations);
   const fs::path champion = root / "experiment3" / "controllers" /
                             "neatfa-general-random+semi-clustered+clustered-6" / "champion.json";
   fs::create_directories(champion.parent_path());
@@ -212,7 +220,7 @@ TEST(BeyondThePaper, ClaimsTableComesFromTheCsvs) {
   for (std::size_t at = md.find("\n| "); at != std::string::npos; at = md.find("\n| ", at + 1)) {
     ++rows;
   }
-  EXPECT_EQ(rows, 1 + 19) << md;  // the header and 19 claims
+  EXPECT_EQ(rows, 1 + 19 + 1 + 1) << md;  // the claims with their header, one learning curve
   for (const char* expected :
        {"| NeatFA (exp. 1) at 2 robots | 9.7 % | 3.0 ± 1.0 % [0.5, 5.5] | not met (-6.7 points)",
         "| NeatFA / DDSA at 8 robots (goal: at least half) | 53.7 % | 17.6 % (9.0 / 51.0) |",
@@ -222,7 +230,9 @@ TEST(BeyondThePaper, ClaimsTableComesFromTheCsvs) {
         "(6 robots, on random) | yes | 13.0 against 11.0 %: +2.0 [",
         "best on random at 9 of 9 sizes | met |",
         "| 9 of 12 controller-distribution pairs; share kept 0.10 to 0.14 | mostly |",
-        "| 3 nodes (1 hidden), 1 enabled connections |"}) {
+        "| 3 nodes (1 hidden), 1 enabled connections |",
+        "| experiment 1 | neatfa-semi-clustered-2 | 8 | 10.0 | 30.0 | 50.0 | 70.0 | +20.0 | "
+        "still rising |"}) {
     EXPECT_NE(md.find(expected), std::string::npos) << expected << "\n" << md;
   }
   fs::remove_all(root / "experiment2");
