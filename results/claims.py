@@ -118,6 +118,7 @@ def claims(root, forage):
     at2, (low, high) = e1.cell("neatfa-semi-clustered-2", 2)
     add("NeatFA (exp. 1) at 2 robots", "9.7 %", at2,
         "met (9.7 inside the interval)" if low <= 9.7 <= high else
+        f"above the paper's ({neatfa[2][0] - 9.7:+.1f} points)" if low > 9.7 else
         f"not met ({neatfa[2][0] - 9.7:+.1f} points)", "experiment1")
     add("NeatFA (exp. 1) at 30 robots (goal: at least 90 %)", "98.4 %",
         e1.cell("neatfa-semi-clustered-30", 30)[0],
