@@ -7,9 +7,11 @@ champion on one validation set that no run trained or selected on (6 robots, eve
 distribution, 20 trials each, master seed 777), copies the best one's champion.json, .dot,
 generations.csv and champion-eval.csv to results/neatfa/general/, and writes selection.md.
 What evaluates the general controller afterwards (compare, experiments 4-5) uses its own
-environments again, so the reported numbers are not the ones it was picked on.
+environments again, so the reported numbers are not the ones it was picked on. The same
+validation at a large swarm (--large, 30 robots) is reported beside it and not used in the
+choice: it shows whether a run's champion keeps working in a crowd it never met.
 
-    results/neatfa/select_general.py [--forage PATH] [--general DIR]
+    results/neatfa/select_general.py [--forage PATH] [--general DIR] [--large N]
 """
 import argparse
 import csv
@@ -58,7 +60,10 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--forage", default="build/release/experiments/forage")
     p.add_argument("--general", default="results/neatfa/general")
+    p.add_argument("--large", type=int, default=30, help="the large swarm reported (not chosen on)")
     a = p.parse_args()
+    if a.large < 1:
+        raise UserError(f"--large: expected at least 1 robot, got {a.large}")
     general = os.path.join(ROOT, a.general)
     runs_dir = os.path.join(general, "runs")
     runs = sorted(d for d in os.listdir(runs_dir) if d.startswith("seed-")) \
@@ -67,10 +72,11 @@ def main():
     if not finished:
         raise UserError(f"{runs_dir}: no finished run (seed-S folders with champion-eval.csv)")
     robots, distributions = settings(general)
-    scores = {}
+    scores, large = {}, {}
     for r in finished:
         genome = os.path.join(a.general, "runs", r, "champion.json")
         scores[r] = [validate(a.forage, genome, robots, d) for d in distributions]
+        large[r] = [validate(a.forage, genome, a.large, d) for d in distributions]
     best = max(finished, key=lambda r: statistics.mean(scores[r]))
     for f in COPIED:
         shutil.copyfile(os.path.join(runs_dir, best, f), os.path.join(general, f))
@@ -88,6 +94,13 @@ def main():
         lines.append(f"| {r}{mark} | {held_out(os.path.join(runs_dir, r)):.1f} | " +
                      " | ".join(f"{s:.1f}" for s in scores[r]) +
                      f" | {statistics.mean(scores[r]):.1f} |")
+    lines += ["", f"The same validation at {a.large} robots, reported and not used in the choice "
+              "(the controller is trained and chosen at its training size):", "",
+              "| run | " + " | ".join(f"{a.large} robots: {d}" for d in distributions) +
+              " | mean |", "|---|" + "---|" * len(distributions) + "---|"]
+    for r in finished:
+        lines.append(f"| {r} | " + " | ".join(f"{s:.1f}" for s in large[r]) +
+                     f" | {statistics.mean(large[r]):.1f} |")
     unfinished = [r for r in runs if r not in finished]
     if unfinished:
         lines += ["", f"Unfinished, not considered: {', '.join(unfinished)}."]

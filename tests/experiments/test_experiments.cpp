@@ -454,7 +454,7 @@ TEST(BeyondThePaper, SelectGeneralCopiesTheBestRunOnTheValidationSet) {
   write_file_atomically(dir / "config.toml", kTinyEvolution);
   const std::string script = std::string(FORAGE_SOURCE_DIR) + "/results/neatfa/select_general.py";
   const std::string select =
-      fmt::format("{} --forage {} --general {}", script, FORAGE_BINARY, dir.string());
+      fmt::format("{} --forage {} --general {} --large 3", script, FORAGE_BINARY, dir.string());
   EXPECT_EQ(WEXITSTATUS(std::system((select + " >/dev/null 2>&1").c_str())), 2);
   for (int seed : {1, 2}) {
     ASSERT_TRUE(
@@ -476,6 +476,12 @@ TEST(BeyondThePaper, SelectGeneralCopiesTheBestRunOnTheValidationSet) {
     return std::stod(md.substr(md.rfind("| ", end - 1) + 2, end));
   };
   for (const char* run : {"seed-1", "seed-2"}) EXPECT_GE(mean_of(winner), mean_of(run)) << md;
+  // The large swarm's validation is reported for every run, after the choice.
+  const std::size_t large = md.find("The same validation at 3 robots");
+  ASSERT_NE(large, std::string::npos) << md;
+  for (const char* run : {"seed-1", "seed-2"}) {
+    EXPECT_NE(md.find(std::string("| ") + run + " | ", large), std::string::npos) << md;
+  }
   fs::remove_all(dir);
 }
 
