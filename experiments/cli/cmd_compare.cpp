@@ -10,6 +10,7 @@
 #include "common/error.hpp"
 #include "common/interrupt.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/comparison_table.hpp"
 #include "experiments/cli/options.hpp"
 #include "experiments/runner/experiment_runner.hpp"
 
@@ -29,20 +30,6 @@ struct CompareOptions {
   std::optional<int> threads;
   bool no_plot = false;
 };
-
-void print_table(const std::filesystem::path& summary) {
-  std::istringstream in(read_file(summary));
-  std::string line;
-  std::getline(in, line);
-  std::printf("%-13s %-26s %-15s %6s %10s %8s\n", "label", "controller", "distribution", "robots",
-              "percent", "sd");
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = split_csv_row(line);
-    if (f.size() < 11) continue;
-    std::printf("%-13s %-26s %-15s %6s %9.2f%% %8.2f\n", f[1].c_str(), f[3].c_str(), f[6].c_str(),
-                f[7].c_str(), std::stod(f[9]), std::stod(f[10]));
-  }
-}
 
 // A comparison is cheap to redo, so it always runs afresh: into OUT.partial, moved over OUT only
 // once finished, so that an interrupted or failed one leaves the previous comparison whole.
@@ -70,7 +57,7 @@ void compare(const CompareOptions& o) {
   install_stop_handlers();
   if (run_experiment(spec, options, *backend) == ExperimentOutcome::interrupted) std::exit(130);
   replace_folder(options.out, out);
-  print_table(out / "summary.csv");
+  print_comparison(out);
   const std::string folder = out.string();
   std::printf(
       "trials: %s/trials.csv, summary: %s/summary.csv, intervals and rank tests: "

@@ -1,9 +1,9 @@
 // forage stats DIR: recomputes DIR/summary.csv and DIR/statistics.csv from DIR/trials.csv (an
 // experiment's or `forage compare`'s output folder), as the runner writes them at the end of a
-// run: 95 % intervals and Holm-corrected Mann-Whitney U tests (experiments/runner/
-// trial_statistics.hpp). With --against OTHER --out FILE it compares two runs instead (every
-// controller of DIR against every one of OTHER on the same distribution and size) and writes
-// FILE alone.
+// run (95 % intervals and Holm-corrected Mann-Whitney U tests: experiments/runner/
+// trial_statistics.hpp), and prints the table `forage compare` prints. With --against OTHER
+// --out FILE it compares two runs instead (every controller of DIR against every one of OTHER
+// on the same distribution and size) and writes FILE alone.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -12,6 +12,7 @@
 #include "common/atomic_file.hpp"
 #include "common/error.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/comparison_table.hpp"
 #include "experiments/runner/trial_statistics.hpp"
 
 namespace forage::cli {
@@ -54,6 +55,7 @@ void add_stats_command(CLI::App& app) {
     const std::string summary = summary_csv(groups), statistics = statistics_csv(groups);
     write_file_atomically(fs::path(dir) / "summary.csv", summary);
     write_file_atomically(fs::path(dir) / "statistics.csv", statistics);
+    print_comparison(dir);
     std::printf("%s/summary.csv, %s/statistics.csv\n", dir.c_str(), dir.c_str());
   });
 }

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <thread>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "common/atomic_file.hpp"
@@ -181,6 +182,36 @@ TEST(Cli, APoissonClusterDistributionAndErrorModelsComeFromTheWorldFile) {
   expect_user_error("run -d scatter --config " + bad, "poisson_seeds_per_centre: missing");
   const auto noisy = temp_file("noisy.toml", "[world]\nwheel_noise = -1\n");
   expect_user_error("run --config " + noisy, "wheel_noise");
+}
+
+// forage stats (and compare) print each group's 95 % interval and, per size, the leader against
+// the runner-up with the difference's interval and the Holm-corrected p.
+TEST(Cli, StatsPrintsIntervalsAndTheLeaderOfEachGroup) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / ("stats-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string csv =
+      "experiment,label,algorithm,controller,trained_on,trained_robots,evaluated_on,robots,trial,"
+      "trial_seed,seeds_collected,percent,fitness,fitness_percent\n";
+  for (int robots : {2, 4}) {
+    for (int t = 0; t < 5; ++t) {
+      for (const auto& [name, base] : {std::pair{"a", 10.0}, {"b", 20.0 + robots}}) {
+        csv +=
+            fmt::format("e,l,{0},{0},-,0,random,{1},{2},1,1,{3},1,1\n", name, robots, t, base + t);
+      }
+    }
+  }
+  std::ofstream(dir / "trials.csv") << csv;
+  const auto r = run_forage("stats " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  // a: 10..14, mean 12, sd 1.58, t(0.975, 4) = 2.776: [10.0, 14.0].
+  EXPECT_NE(r.out.find("12.00%     1.58  [10.0, 14.0]"), std::string::npos) << r.out;
+  // b leads everywhere; U = 0, exact p 0.0079, Holm over the two sizes 0.016.
+  EXPECT_NE(r.out.find("random               2  b 24.0% leads a 12.0%: +12.0 ["), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("b 26.0% leads a 12.0%: +14.0 [11.7, 16.3], p 0.016"), std::string::npos)
+      << r.out;
+  fs::remove_all(dir);
 }
 
 // forage compare always runs afresh, beside --out, and moves the finished comparison over the
