@@ -11,28 +11,20 @@ statistics. Percent collected throughout.
     results/claims.py [DIR] [--forage BIN] [--out FILE]   (DIR: results; FILE: DIR/claims.md)
 """
 import argparse
-import csv
 import json
-import math
 import os
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from script_support import (FITNESS_PERCENT, ROOT, UserError, run_main, run_tool,  # noqa: E402
-                            write_atomically)
+from script_support import (FITNESS_PERCENT, ROOT, UserError, read_csv, run_main,  # noqa: E402
+                            run_tool, write_text)
 
 SIZES = [2, 4, 6, 8, 10, 15, 20, 25, 30]
 DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
 GENERAL = "neatfa-general-random+semi-clustered+clustered-6"
 ALPHA = 0.05
-
-
-def read_csv(path):
-    if not os.path.exists(path):
-        raise UserError(f"{path}: no such file (run the experiment first)")
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+MISSING = "no such file (run the experiment first)"
 
 
 class Summary:
@@ -42,9 +34,9 @@ class Summary:
     def __init__(self, folder):
         self.path = os.path.join(folder, "summary.csv")
         self.rows = {(r["label"], r["controller"], r["evaluated_on"], int(r["robots"])): r
-                     for r in read_csv(self.path)}
+                     for r in read_csv(self.path, MISSING)}
         self.intervals = {}
-        for r in read_csv(os.path.join(folder, "statistics.csv")):
+        for r in read_csv(os.path.join(folder, "statistics.csv"), MISSING):
             for side in ("a", "b"):
                 key = (r["label"], r[f"controller_{side}"], r["evaluated_on"], int(r["robots"]))
                 self.intervals[key] = (float(r[f"percent_ci95_low_{side}"]),
@@ -77,8 +69,7 @@ def between(forage, a, b):
     with tempfile.TemporaryDirectory() as folder:
         out = os.path.join(folder, "between.csv")
         run_tool([forage, "stats", a, "--against", b, "--out", out])
-        with open(out, newline="") as f:
-            rows = list(csv.DictReader(f))
+        rows = read_csv(out)
     return {(r["evaluated_on"], int(r["robots"]), r["controller_a"], r["controller_b"]): r
             for r in rows if r["label"] == "main vs main"}
 
@@ -258,11 +249,7 @@ def main():
     text = report(claims(a.dir, forage), learning_rows(a.dir))
     out = a.out or os.path.join(a.dir, "claims.md")
 
-    def write(temp):
-        with open(temp, "w") as f:
-            f.write(text)
-
-    write_atomically(out, write)
+    write_text(out, text)
     print(out)
 
 

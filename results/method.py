@@ -13,9 +13,7 @@ environments, both as fitness percent. Writes the report and, beside it,
 learning-curves.png/.svg: per variant, the mean over runs of the training best per trial and,
 where the champion is chosen on held-out environments, of the champion's held-out score.
 """
-import csv
 import itertools
-import math
 import os
 import statistics
 import tomllib
@@ -25,7 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from script_support import (FITNESS_PERCENT, UserError, report_main, run_main,  # noqa: E402
+from script_support import (FITNESS_PERCENT, UserError, read_csv, report_main, run_main,  # noqa: E402
                             save_figure)
 
 VARIANTS = ["base", "dense", "common", "fixed", "ten-trials", "no-held-out", "dense-common"]
@@ -38,11 +36,6 @@ WHAT = {
     "no-held-out": "the base, champion = best training fitness",
     "dense-common": "the base, dense start and common environments",
 }
-
-
-def rows(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def settings_of(path):
@@ -77,14 +70,14 @@ def read(directory):
             generations = os.path.join(run, "generations.csv")
             if not os.path.exists(generations):
                 continue
-            history = rows(generations)
+            history = read_csv(generations)
             evaluation = os.path.join(run, "champion-eval.csv")
             score = unseen = None
             if os.path.exists(evaluation):
-                evaluated = rows(evaluation)
+                evaluated = read_csv(evaluation)
                 score = statistics.mean(float(r["percent_collected"]) for r in evaluated)
                 unseen = statistics.mean(float(r["fitness_percent"]) for r in evaluated)
-            timing = rows(os.path.join(run, "timing.csv"))
+            timing = read_csv(os.path.join(run, "timing.csv"))
             runs.append({"seed": seed, "history": history, "score": score, "unseen": unseen,
                          "seconds": float(timing[-1]["wall_seconds"]) if timing else 0.0})
         # Fixed environments' fitness is a sum over the trials; the others', a mean.

@@ -1,5 +1,6 @@
 """What the scripts in results/ share: errors in the project's format and atomic output."""
 import argparse
+import csv
 import json
 import os
 import subprocess
@@ -36,6 +37,22 @@ def run_tool(cmd):
 def forage_json(cmd):
     """A `forage ... --json` command's output, parsed."""
     return json.loads(run_tool(cmd))
+
+
+def read_csv(path, missing="no such file"):
+    """A CSV file's rows as dicts; a missing file is a UserError naming it (and `missing`)."""
+    if not os.path.exists(path):
+        raise UserError(f"{path}: {missing}")
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def write_text(path, text):
+    """Writes `text` to `path` atomically (write_atomically)."""
+    def write(temp):
+        with open(temp, "w") as f:
+            f.write(text)
+    write_atomically(path, write)
 
 
 def write_atomically(path, write):
@@ -76,12 +93,6 @@ def report_main(doc, default_name, read, report):
     p.add_argument("dir")
     p.add_argument("--out")
     a = p.parse_args()
-    text = report(read(a.dir))
     out = a.out or os.path.join(a.dir, default_name)
-
-    def write(temp):
-        with open(temp, "w") as f:
-            f.write(text + "\n")
-
-    write_atomically(out, write)
+    write_text(out, report(read(a.dir)) + "\n")
     print(out)

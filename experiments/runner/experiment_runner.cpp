@@ -335,15 +335,19 @@ struct ExperimentPlan {
   std::map<std::string, std::string> imported;  // imported_fingerprints(groups)
 };
 
+// How the manifest names an imported controller: "experiment1/neatfa-semi-clustered-8".
+std::string import_key(const Group& g) {
+  return g.evaluation->from_experiment + "/" + g.variant.id;
+}
+
 // Another experiment's controllers this run evaluates, "experiment/variant" -> a fingerprint of
 // the file each was evaluated from: the run is stale for a controller whose file has changed
 // since (that experiment run again).
 std::map<std::string, std::string> imported_fingerprints(const std::vector<Group>& groups) {
   std::map<std::string, std::string> out;
   for (const Group& g : groups) {
-    const std::string& from = g.evaluation->from_experiment;
-    if (from.empty() || g.variant.train == "none") continue;
-    const std::string key = from + "/" + g.variant.id;
+    if (g.evaluation->from_experiment.empty() || g.variant.train == "none") continue;
+    const std::string key = import_key(g);
     if (!out.contains(key)) {
       out[key] = fmt::format("{:016x}", name_hash(read_file(artifact_path(g.variant))));
     }
@@ -426,7 +430,7 @@ bool drop_stale_imports(const ExperimentPlan& plan, const fs::path& out) {
                  recorded.contains(key) ? "has changed since this run evaluated it"
                                         : "is not fingerprinted in this run's manifest");
     for (const Group& g : plan.groups) {
-      if (g.evaluation->from_experiment + "/" + g.variant.id == key) fs::remove(g.file);
+      if (import_key(g) == key) fs::remove(g.file);
     }
     any = true;
   }

@@ -17,7 +17,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from script_support import (ROOT, UserError, forage_json, run_main, run_tool,  # noqa: E402
-                            write_atomically)
+                            write_text)
 
 DISTRIBUTIONS = ["random", "semi-clustered", "clustered"]
 TUNED = {d: f"results/cpfa/tuned-6-{d}.toml" for d in DISTRIBUTIONS}
@@ -81,12 +81,7 @@ def main():
     for tool in (a.forage, a.usage):
         if not os.access(os.path.join(ROOT, tool), os.X_OK):
             raise UserError(f"{tool}: not built (cmake --build --preset release)")
-    text = report(a.forage, a.usage)
-
-    def write(temp):
-        with open(temp, "w") as f:
-            f.write(text)
-    write_atomically(os.path.join(ROOT, a.out), write)
+    write_text(os.path.join(ROOT, a.out), report(a.forage, a.usage))
     print(a.out)
 
 

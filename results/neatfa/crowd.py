@@ -11,12 +11,13 @@ and where: within 1 m of the nest centre, against a wall, or elsewhere. Writes c
 import argparse
 import math
 import os
+import statistics
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from plot_arena import read_trace  # noqa: E402
-from script_support import ROOT, UserError, run_main, run_tool, write_atomically  # noqa: E402
+from script_support import ROOT, UserError, run_main, run_tool, write_text  # noqa: E402
 
 SAMPLE_S = 10        # seconds between the trace's pose samples
 STILL_M = 0.05       # moved less than this over one sample interval: standing still
@@ -66,9 +67,7 @@ def measure(forage, genome, robots, noise, seed, folder):
 
 
 def mean_sd(values):
-    m = sum(values) / len(values)
-    sd = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1)) if len(values) > 1 else 0
-    return m, sd
+    return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0
 
 
 def report(rows, genome, trials):
@@ -104,13 +103,7 @@ def main():
     with tempfile.TemporaryDirectory() as folder:
         rows = [(case, [measure(a.forage, a.genome, *case, seed, folder)
                         for seed in range(1, a.trials + 1)]) for case in CASES]
-    text = report(rows, a.genome, a.trials)
-
-    def write(temp):
-        with open(temp, "w") as f:
-            f.write(text + "\n")
-
-    write_atomically(a.out, write)
+    write_text(a.out, report(rows, a.genome, a.trials) + "\n")
     print(a.out)
 
 

@@ -14,7 +14,6 @@ choice: it shows whether a run's champion keeps working in a crowd it never met.
     results/neatfa/select_general.py [--forage PATH] [--general DIR] [--large N]
 """
 import argparse
-import csv
 import os
 import shutil
 import statistics
@@ -23,7 +22,7 @@ import tomllib
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from script_support import (FITNESS_PERCENT, ROOT, UserError, forage_json,  # noqa: E402
-                            run_main, write_atomically)
+                            read_csv, run_main, write_text)
 
 VALIDATION_SEED = 777
 VALIDATION_TRIALS = 20
@@ -49,8 +48,7 @@ def validate(forage, genome, robots, distribution):
 def held_out(run):
     """The run's own held-out score of its champion, fitness percent (last generations.csv row)."""
     path = os.path.join(run, "generations.csv")
-    with open(path, newline="") as f:
-        last = list(csv.DictReader(f))[-1]
+    last = read_csv(path)[-1]
     if "champion_held_out" not in last:
         raise UserError(f"{path}: no champion_held_out column (held-out selection off)")
     return float(last["champion_held_out"]) * FITNESS_PERCENT
@@ -104,11 +102,7 @@ def main():
     unfinished = [r for r in runs if r not in finished]
     if unfinished:
         lines += ["", f"Unfinished, not considered: {', '.join(unfinished)}."]
-
-    def write(temp):
-        with open(temp, "w") as f:
-            f.write("\n".join(lines) + "\n")
-    write_atomically(os.path.join(general, "selection.md"), write)
+    write_text(os.path.join(general, "selection.md"), "\n".join(lines) + "\n")
     print(f"{a.general}/selection.md: {best}")
 
 
