@@ -98,8 +98,8 @@ class KinematicEngine final : public PhysicsEngine {
   // constant factor a pass (about 0.7), so a wedge ends in the fallback whatever the count.
   // Counted over 30-robot trials, the ticks needing more than 4 passes: CPFA 2 %, DDSA 3 %,
   // NeatFA 18 %, a random walk 92 %, almost all of them wedges that 12 passes did not settle
-  // either. The random walk at 30 robots costs +96 % over `shove` with 12 passes, +61 % with 4
-  // (docs/arena.md).
+  // either. The random walk at 30 robots costs +39 % over `shove` with 4 passes (+96 % with 12,
+  // measured on a loaded machine; docs/arena.md).
   void hold_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near) {
     const double contact = 2 * radius_;
     // A pair's check depends on its two positions alone (and the fixed starts), so a pair that

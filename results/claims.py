@@ -36,7 +36,8 @@ class Summary:
         self.rows = {(r["label"], r["controller"], r["evaluated_on"], int(r["robots"])): r
                      for r in read_csv(self.path, MISSING)}
         self.intervals = {}
-        for r in read_csv(os.path.join(folder, "statistics.csv"), MISSING):
+        self.pairs = read_csv(os.path.join(folder, "statistics.csv"), MISSING)
+        for r in self.pairs:
             for side in ("a", "b"):
                 key = (r["label"], r[f"controller_{side}"], r["evaluated_on"], int(r["robots"]))
                 self.intervals[key] = (float(r[f"percent_ci95_low_{side}"]),
@@ -59,6 +60,23 @@ class Summary:
         low, high = self.intervals[key]
         return f"{mean:.1f} ± {sd:.1f} % [{low:.1f}, {high:.1f}]", (low, high)
 
+    def pair(self, a, b, robots, evaluated_on, label="main"):
+        """The statistics.csv row of controllers a and b side by side, turned so that its
+        difference is a's mean minus b's."""
+        for r in self.pairs:
+            if (r["label"], r["evaluated_on"], int(r["robots"])) != (label, evaluated_on, robots):
+                continue
+            if (r["controller_a"], r["controller_b"]) == (a, b):
+                return r
+            if (r["controller_a"], r["controller_b"]) == (b, a):
+                return {**r, "percent_mean_a": r["percent_mean_b"],
+                        "percent_mean_b": r["percent_mean_a"],
+                        "difference": str(0.0 - float(r["difference"])),  # 0 - x: no -0
+                        "difference_ci95_low": str(0.0 - float(r["difference_ci95_high"])),
+                        "difference_ci95_high": str(0.0 - float(r["difference_ci95_low"]))}
+        raise UserError(f"{self.path}: {a} and {b} on {evaluated_on} at {robots} robots are in no "
+                        f"comparison of statistics.csv")
+
     def labelled(self, label):
         return [r for (lab, *_), r in self.rows.items() if lab == label]
 
@@ -75,8 +93,11 @@ def between(forage, a, b):
 
 
 def difference_cell(r):
+    # statistics.csv writes p to 6 decimals, so a 0 there is below 1e-6, not nothing.
+    p = float(r["p_holm"])
     return (f"{float(r['difference']):+.1f} [{float(r['difference_ci95_low']):.1f}, "
-            f"{float(r['difference_ci95_high']):.1f}], Holm p = {float(r['p_holm']):.2g}")
+            f"{float(r['difference_ci95_high']):.1f}], "
+            + (f"Holm p = {p:.2g}" if p > 0 else "Holm p < 1e-6"))
 
 
 def at_least(r):
@@ -167,6 +188,14 @@ def claims(root, forage):
         add(f"general controller meets or beats the one evolved on {d} (6 robots, on {d})", "yes",
             f"{float(r['percent_mean_a']):.1f} against {float(r['percent_mean_b']):.1f} %: "
             f"{difference_cell(r)}", at_least(r), "experiment3, experiment2")
+
+    for d in DISTRIBUTIONS:
+        rival = max((f"neatfa-{o}-6" for o in DISTRIBUTIONS if o != "random"),
+                    key=lambda c: e2.get(c, 6, d)[0])
+        r = e2.pair("neatfa-random-6", rival, 6, d)
+        add(f"the controller evolved on random is the best on {d} (exp. 2, 6 robots)", "yes",
+            f"{float(r['percent_mean_a']):.1f} against {float(r['percent_mean_b']):.1f} % "
+            f"({rival}): {difference_cell(r)}", at_least(r), "experiment2")
 
     kept = []
     for label, with_label in (("no-pheromones", "main"),

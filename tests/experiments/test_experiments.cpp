@@ -172,10 +172,17 @@ fs::path synthetic_experiments(const fs::path& root) {
             "random+semi-clustered+clustered", 6, d, n, n + 5 + (d[0] == 'r'));
     }
   }
-  for (const char* d : distributions) {
-    for (const char* label : {"main", "no-pheromones"}) {
-      group("experiment2", label, "neatfa", fmt::format("neatfa-{}-6", d), d, 6, d, 6,
-            label[0] == 'm' ? 10 : 0.5);
+  // Experiment 2's three controllers on every distribution: the one evolved on clustered
+  // collects 4 points more on clustered; without pheromones each keeps 1.5 of 11 (or 15) at
+  // home and 1 of 11 away. Written clustered first, so statistics.csv pairs the one evolved
+  // on random second and the claims must turn the pair round.
+  for (const std::string trained : {"clustered", "semi-clustered", "random"}) {
+    for (const std::string d : distributions) {
+      const bool home = trained == d;
+      const double with = trained == "clustered" && home ? 14 : 10;
+      group("experiment2", "main", "neatfa", "neatfa-" + trained + "-6", trained, 6, d, 6, with);
+      group("experiment2", "no-pheromones", "neatfa", "neatfa-" + trained + "-6", trained, 6, d,
+            6, home ? 0.5 : 0);
     }
   }
   for (const auto& [experiment, rows] : trials) {
@@ -220,7 +227,7 @@ TEST(BeyondThePaper, ClaimsTableComesFromTheCsvs) {
   for (std::size_t at = md.find("\n| "); at != std::string::npos; at = md.find("\n| ", at + 1)) {
     ++rows;
   }
-  EXPECT_EQ(rows, 1 + 19 + 1 + 1) << md;  // the claims with their header, one learning curve
+  EXPECT_EQ(rows, 1 + 22 + 1 + 1) << md;  // the claims with their header, one learning curve
   for (const char* expected :
        {"| NeatFA (exp. 1) at 2 robots | 9.7 % | 3.0 ± 1.0 % [0.5, 5.5] | not met (-6.7 points)",
         "| NeatFA / DDSA at 8 robots (goal: at least half) | 53.7 % | 17.6 % (9.0 / 51.0) |",
@@ -229,7 +236,12 @@ TEST(BeyondThePaper, ClaimsTableComesFromTheCsvs) {
         "at 30 robots | comparable | 36.0 against 61.0 %: -25.0 [",
         "(6 robots, on random) | yes | 13.0 against 11.0 %: +2.0 [",
         "best on random at 9 of 9 sizes | met |",
-        "| 9 of 12 controller-distribution pairs; share kept 0.10 to 0.14 | mostly |",
+        "| 15 of 18 controller-distribution pairs; share kept 0.09 to 0.14 | mostly |",
+        "| the controller evolved on random is the best on random (exp. 2, 6 robots) | yes | "
+        "11.0 against 11.0 % (neatfa-semi-clustered-6): +0.0 [",
+        "| the controller evolved on random is the best on clustered (exp. 2, 6 robots) | yes | "
+        "11.0 against 15.0 % (neatfa-clustered-6): -4.0 [-",
+        "Holm p = 0.1 | level (lower, not significantly) | experiment2 |",
         "| 3 nodes (1 hidden), 1 enabled connections |",
         "| experiment 1 | neatfa-semi-clustered-2 | 8 | 10.0 | 30.0 | 50.0 | 70.0 | +20.0 | "
         "still rising |"}) {
