@@ -181,8 +181,8 @@ fs::path synthetic_experiments(const fs::path& root) {
       const bool home = trained == d;
       const double with = trained == "clustered" && home ? 14 : 10;
       group("experiment2", "main", "neatfa", "neatfa-" + trained + "-6", trained, 6, d, 6, with);
-      group("experiment2", "no-pheromones", "neatfa", "neatfa-" + trained + "-6", trained, 6, d,
-            6, home ? 0.5 : 0);
+      group("experiment2", "no-pheromones", "neatfa", "neatfa-" + trained + "-6", trained, 6, d, 6,
+            home ? 0.5 : 0);
     }
   }
   for (const auto& [experiment, rows] : trials) {
