@@ -140,7 +140,10 @@ double student_t_quantile(double probability, double df) {
 }
 
 Interval mean_ci95(std::span<const double> xs) {
-  const Summary s = summarize(xs);
+  return mean_ci95(summarize(xs));
+}
+
+Interval mean_ci95(const Summary& s) {
   if (s.n < 2) return {s.mean, s.mean};
   const double half = student_t_quantile(0.975, static_cast<double>(s.n - 1)) * s.stddev /
                       std::sqrt(static_cast<double>(s.n));

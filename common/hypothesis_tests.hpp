@@ -5,14 +5,17 @@
 #include <span>
 #include <vector>
 
+#include "common/stats.hpp"
+
 namespace forage {
 
 // The two-sided 95 % interval of a sample's mean, mean -+ t(0.975, n - 1) s / sqrt(n); the
-// mean itself for n < 2.
+// mean itself for n < 2. From the sample, or from its summary alone (a summary.csv row).
 struct Interval {
   double low = 0.0, high = 0.0;
 };
 Interval mean_ci95(std::span<const double> xs);
+Interval mean_ci95(const Summary& s);
 
 // Welch's 95 % interval of mean(a) - mean(b) (unequal variances, Welch-Satterthwaite degrees
 // of freedom). Needs two values in each sample.

@@ -1,7 +1,6 @@
 #include "experiments/cli/comparison_table.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
@@ -32,15 +31,14 @@ void print_groups(const std::vector<std::vector<std::string>>& summary) {
               "robots", "percent", "sd", "95 % interval");
   for (const auto& f : summary) {
     if (f.size() < 11) continue;
-    const int n = std::stoi(f[8]);
-    const double mean = std::stod(f[9]), sd = std::stod(f[10]);
+    const Summary s{.mean = std::stod(f[9]), .stddev = std::stod(f[10]), .n = std::stoul(f[8])};
     std::printf("%-13s %-26s %-15s %6s %9.2f%% %8.2f  ", f[1].c_str(), f[3].c_str(), f[6].c_str(),
-                f[7].c_str(), mean, sd);
-    if (n < 2) {
+                f[7].c_str(), s.mean, s.stddev);
+    if (s.n < 2) {
       std::printf("- (one trial)\n");
     } else {
-      const double half = student_t_quantile(0.975, n - 1) * sd / std::sqrt(n);
-      std::printf("[%.1f, %.1f]\n", mean - half, mean + half);
+      const Interval ci = mean_ci95(s);
+      std::printf("[%.1f, %.1f]\n", ci.low, ci.high);
     }
   }
 }
