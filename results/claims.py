@@ -92,10 +92,13 @@ def between(forage, a, b):
             for r in rows if r["label"] == "main vs main"}
 
 
-def difference_cell(r):
+def versus_cell(r, rival=""):
+    """'A against B % (rival): difference [95 %], Holm p' of a statistics row."""
     # statistics.csv writes p to 6 decimals, so a 0 there is below 1e-6, not nothing.
     p = float(r["p_holm"])
-    return (f"{float(r['difference']):+.1f} [{float(r['difference_ci95_low']):.1f}, "
+    return (f"{float(r['percent_mean_a']):.1f} against {float(r['percent_mean_b']):.1f} %"
+            + (f" ({rival})" if rival else "") + ": "
+            f"{float(r['difference']):+.1f} [{float(r['difference_ci95_low']):.1f}, "
             f"{float(r['difference_ci95_high']):.1f}], "
             + (f"Holm p = {p:.2g}" if p > 0 else "Holm p < 1e-6"))
 
@@ -162,8 +165,7 @@ def claims(root, forage):
         if r is None:
             raise UserError(f"experiment3 against experiment1: no comparison at {n} robots")
         add(f"general controller (exp. 3) at least CPFA (exp. 1, tuned per size) at {n} robots",
-            "comparable", f"{float(r['percent_mean_a']):.1f} against {float(r['percent_mean_b']):.1f} %: "
-            f"{difference_cell(r)}", at_least(r), "experiment3, experiment1")
+            "comparable", versus_cell(r), at_least(r), "experiment3, experiment1")
 
     for d in DISTRIBUTIONS:
         ys = [e3.get(GENERAL, n, d)[0] for n in SIZES]
@@ -186,16 +188,14 @@ def claims(root, forage):
         if r is None:
             raise UserError(f"experiment3 against experiment2: no comparison on {d} at 6 robots")
         add(f"general controller meets or beats the one evolved on {d} (6 robots, on {d})", "yes",
-            f"{float(r['percent_mean_a']):.1f} against {float(r['percent_mean_b']):.1f} %: "
-            f"{difference_cell(r)}", at_least(r), "experiment3, experiment2")
+            versus_cell(r), at_least(r), "experiment3, experiment2")
 
     for d in DISTRIBUTIONS:
         rival = max((f"neatfa-{o}-6" for o in DISTRIBUTIONS if o != "random"),
                     key=lambda c: e2.get(c, 6, d)[0])
         r = e2.pair("neatfa-random-6", rival, 6, d)
         add(f"the controller evolved on random is the best on {d} (exp. 2, 6 robots)", "yes",
-            f"{float(r['percent_mean_a']):.1f} against {float(r['percent_mean_b']):.1f} % "
-            f"({rival}): {difference_cell(r)}", at_least(r), "experiment2")
+            versus_cell(r, rival), at_least(r), "experiment2")
 
     kept = []
     for label, with_label in (("no-pheromones", "main"),
