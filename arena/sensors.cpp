@@ -4,16 +4,16 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
 
 #include "arena/errors.hpp"
+#include "arena/light_eyes.hpp"
 #include "arena/world.hpp"
 #include "common/multiversion.hpp"
 #include "common/portable_math.hpp"
 
 namespace forage {
 namespace {
-
-constexpr double kEyeOffsets[4] = {0.0, 0.5 * kPi, kPi, -0.5 * kPi};  // front, left, back, right
 
 // The proximity rays' directions in the robot's frame: ray k at 15 k degrees, counterclockwise.
 // Stored by coordinate, so that a loop over the rays loads them as vectors.
@@ -36,31 +36,59 @@ float pm1(bool b) {
 
 }  // namespace
 
-FORAGE_MULTIVERSION void World::observe(unsigned sensors, std::span<RobotObservation> out,
-                                        StepContext& context) const {
+void World::stage_light(LightLanes& light, std::size_t first) const {
+  for (std::size_t i = 0; i < poses_.size(); ++i) light.set(first + i, poses_[i]);
+}
+
+void World::observe(unsigned sensors, std::span<RobotObservation> out, StepContext& context) const {
   check_context(context);
+  if (sensors & kSenseLight) {
+    context.light_.resize(poses_.size());
+    stage_light(context.light_, 0);
+    context.light_.sense(config_->light_height_m);
+  }
+  observe_staged(sensors, out, context, context.light_, 0);
+}
+
+void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t> active,
+                   unsigned sensors, std::span<RobotObservation> out,
+                   std::span<StepContext> contexts, LightLanes& light) {
+  std::size_t robots = 0, staged = 0;
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    worlds[t]->check_context(contexts[t]);
+    if (worlds[t]->config().light_height_m != worlds.front()->config().light_height_m) {
+      throw std::logic_error("observe_batch: the worlds' lights are at different heights");
+    }
+    if (active[t]) robots += static_cast<std::size_t>(worlds[t]->robot_count());
+  }
+  if (robots == 0) return;
+  if (sensors & kSenseLight) {
+    light.resize(robots);
+    for (std::size_t t = 0; t < worlds.size(); ++t) {
+      if (!active[t]) continue;
+      worlds[t]->stage_light(light, staged);
+      staged += static_cast<std::size_t>(worlds[t]->robot_count());
+    }
+    light.sense(worlds.front()->config().light_height_m);
+  }
+  std::size_t at = 0;  // where world t's observations start
+  staged = 0;
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    const auto n = static_cast<std::size_t>(worlds[t]->robot_count());
+    if (active[t]) {
+      worlds[t]->observe_staged(sensors, out.subspan(at, n), contexts[t], light, staged);
+      staged += n;
+    }
+    at += n;
+  }
+}
+
+FORAGE_MULTIVERSION void World::observe_staged(unsigned sensors, std::span<RobotObservation> out,
+                                               StepContext& context, const LightLanes& light,
+                                               std::size_t first) const {
   const WorldConfig& c = *config_;
   const std::size_t n = poses_.size();
   const bool localisation_error = c.errors.position_noise_m > 0 || c.errors.odometry_drift > 0;
-  if (sensors & kSenseLight) {
-    // Reading = exp(-2d/3) * max(0, 1 - 2 delta / pi), d the 3D distance to the light above
-    // the nest and delta the angle between the eye's axis and the bearing to the nest. In passes
-    // over all robots: the square roots and divisions vectorise, and the libm calls then find
-    // their arguments ready instead of each waiting for its own chain.
-    std::vector<double>& strength = context.light_strength_;
-    std::vector<double>& bearing = context.light_bearing_;
-    strength.resize(n);
-    bearing.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 p = poses_[i].position;
-      strength[i] = -2.0 * std::sqrt(p.norm2() + c.light_height_m * c.light_height_m) / 3.0;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 p = poses_[i].position;
-      strength[i] = pmath::exp(strength[i]);  // the exponent, then the strength
-      bearing[i] = pmath::atan2(-p.y, -p.x);
-    }
-  }
   for (std::size_t i = 0; i < n; ++i) {
     RobotObservation& o = out[i];
     const RobotPose& pose = poses_[i];
@@ -73,13 +101,7 @@ FORAGE_MULTIVERSION void World::observe(unsigned sensors, std::span<RobotObserva
     o.inputs.fill(0.0f);
     o.inputs[kInBias] = 1.0f;
     if (sensors & kSenseLight) {
-      const double strength = context.light_strength_[i];
-      const double to_nest = context.light_bearing_[i] - pose.heading_rad;
-      for (int e = 0; e < 4; ++e) {
-        const double delta = std::abs(wrap_angle(to_nest - kEyeOffsets[e]));
-        o.inputs[kInLightFront + e] = static_cast<float>(
-            std::clamp(strength * std::max(0.0, 1.0 - 2.0 * delta / kPi), 0.0, 1.0));
-      }
+      for (int e = 0; e < 4; ++e) o.inputs[kInLightFront + e] = light.reading(e, first + i);
     }
     if (sensors & (kSenseRange | kSenseObstacle)) {
       if (sensors & kSenseRange) {
@@ -192,7 +214,9 @@ void World::sense_range(int i, RobotObservation& o) const {
       const double off = std::abs(wrap_angle(normal_rel - kEyeOffsets[s]));
       const double phi = std::max(0.0, off - 0.25 * kPi);
       if (phi >= 0.5 * kPi) continue;
-      const double g = std::max(0.0, dist / pmath::cos(phi) - r);
+      // The wall's normal within the sector (phi = 0, cos 1 exactly) needs no cosine or division.
+      const double along = phi == 0.0 ? dist : dist / pmath::cos(phi);
+      const double g = std::max(0.0, along - r);
       gap[s] = std::min(gap[s], g);
     }
   }

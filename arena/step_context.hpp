@@ -5,9 +5,12 @@
 // fresh context gives the same observations and steps as a used one, only with more look-ups.
 // A context is made for one world; observe() and step() refuse another world's.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "arena/geometry.hpp"
+#include "arena/light_eyes.hpp"
+#include "arena/observation.hpp"
 
 namespace forage {
 
@@ -19,6 +22,8 @@ class StepContext {
 
  private:
   friend class World;
+  friend void observe_batch(std::span<const World* const>, std::span<const uint8_t>, unsigned,
+                            std::span<RobotObservation>, std::span<StepContext>, LightLanes&);
   const World* world_;
   // Per robot, the pheromone marker its last "pheromone here" sensing and its last
   // lay-clearance check found: PheromoneField::any_within hints.
@@ -28,8 +33,8 @@ class StepContext {
   // many ticks to wait before trying to find one again (<= 0).
   std::vector<Vec2> seed_free_centre_;
   std::vector<int> seed_free_state_;
-  // observe()'s scratch for the light sensor, per robot: exp(-2d/3) and the nest's bearing.
-  std::vector<double> light_strength_, light_bearing_;
+  // observe()'s scratch for the light sensor: this world's robots in the kernel's lanes.
+  LightLanes light_;
 };
 
 }  // namespace forage

@@ -60,10 +60,12 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
   std::unique_ptr<SwarmController> controller = algorithm.make_controller();
   controller->begin(contexts);
   if (observer) {
-    for (std::size_t t = 0; t < k_trials; ++t) observer->on_start(static_cast<int>(t), *worlds[t], *controller);
+    for (std::size_t t = 0; t < k_trials; ++t)
+      observer->on_start(static_cast<int>(t), *worlds[t], *controller);
   }
 
   std::vector<uint8_t> active(k_trials, 1);
+  LightLanes light;  // observe_batch's scratch
   std::vector<RobotObservation> observations(k_trials * robots);
   std::vector<RobotCommand> commands(k_trials * robots);
   std::vector<TrialResult> results(k_trials);
@@ -79,11 +81,7 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
     if (config.end_when_all_delivered && worlds[t]->all_delivered()) finish(t);
   }
   for (int64_t tick = 0; tick < max_ticks && running > 0; ++tick) {
-    for (std::size_t t = 0; t < k_trials; ++t) {
-      if (active[t]) {
-        worlds[t]->observe(sensors, std::span(observations).subspan(t * robots, robots), steps[t]);
-      }
-    }
+    observe_batch(views, active, sensors, observations, steps, light);
     controller->act(views, active, observations, commands);
     for (std::size_t t = 0; t < k_trials; ++t) {
       if (!active[t]) continue;

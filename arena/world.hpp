@@ -56,6 +56,9 @@ class World {
   // Fills one observation per robot with the requested sensor groups (SensorGroup flags).
   // `context` (made for this world) carries the look-up caches from call to call.
   void observe(unsigned sensors, std::span<RobotObservation> out, StepContext& context) const;
+  friend void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t> active,
+                            unsigned sensors, std::span<RobotObservation> out,
+                            std::span<StepContext> contexts, LightLanes& light);
   // Advances one tick: lays pheromones, moves robots, then pickups, deliveries and decay.
   void step(std::span<const RobotCommand> commands, StepContext& context);
 
@@ -103,6 +106,11 @@ class World {
 
  private:
   void check_context(const StepContext& context) const;
+  // observe() in two parts: this world's robots into the light kernel's lanes from `first` on;
+  // then everything, the light eyes read from those lanes (after LightLanes::sense).
+  void stage_light(LightLanes& light, std::size_t first) const;
+  void observe_staged(unsigned sensors, std::span<RobotObservation> out, StepContext& context,
+                      const LightLanes& light, std::size_t first) const;
   bool stopped(int robot, int64_t tick) const { return failure_tick_[robot] <= tick; }
   // The error models' parts of a tick (each called only when its model is on).
   void add_wheel_noise();
@@ -163,6 +171,13 @@ class World {
   int64_t last_delivery_tick_ = -1;
   int drops_ = 0;
 };
+
+// observe() of every active world of a lockstep batch (out and contexts: robot_count() a world,
+// in the worlds' order; an inactive world's part is left alone): the same observations, with the
+// light eyes of the whole batch's robots in one pass of the kernel. `light` is scratch.
+void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t> active,
+                   unsigned sensors, std::span<RobotObservation> out,
+                   std::span<StepContext> contexts, LightLanes& light);
 
 // Start poses (SPEC 1). `square`: uniform in the start square, not overlapping, random headings;
 // the square grows when the swarm would cover more than a third of it (a large swarm). `grid`:

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "common/error.hpp"
+#include "common/simd.hpp"
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/scenario.hpp"
 
@@ -53,15 +53,14 @@ void bench(const BenchOptions& o) {
                              {"robot_ticks_per_second", rate},
                              {"trials_per_second", trials / wall},
                              {"ns_per_robot_tick", 1e9 / rate},
-                             {"network_simd", neat::simd_target()}};
+                             {"network_simd", simd_target()}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf(
         "%s, %d robots, %s physics, batches of %d: %.3g robot-ticks/s (%.1f ns each), "
         "%.3g trials/s (%lld trials in %.1f s, one thread; network kernel: %s)\n",
         o.scenario.algorithm.c_str(), sc->setup.robots, sc->physics_name.c_str(), batch, rate,
-        1e9 / rate, trials / wall, static_cast<long long>(trials), wall,
-        neat::simd_target().c_str());
+        1e9 / rate, trials / wall, static_cast<long long>(trials), wall, simd_target().c_str());
   }
 }
 

@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "common/error.hpp"
+#include "common/simd.hpp"
 
 namespace forage::cli {
 namespace {
@@ -63,7 +63,7 @@ int run_command_line(int argc, char** argv) {
   }
   try {
     // A bad FORAGE_SIMD is refused before any command writes a file.
-    neat::simd_target();
+    simd_target();
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -9,11 +9,11 @@
 
 #include <cstring>
 
-#include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "algorithms/neatfa/neatfa.hpp"
 #include "algorithms/neatfa/synthetic_genome.hpp"
 #include "algorithms/registry.hpp"
 #include "arena/trial.hpp"
+#include "common/simd.hpp"
 
 namespace forage {
 namespace {
@@ -111,18 +111,19 @@ TEST(Determinism, GoldenTrialHashes) {
   }
 }
 
-// The network kernel at every SIMD level this CPU runs (AVX-512 down to plain C++) gives the
-// NeatFA trials' golden hashes: one binary, the same bits on every x86-64 CPU.
+// The Highway kernels (the network's, the light eyes') at every SIMD level this CPU runs
+// (AVX-512 down to plain C++) give the NeatFA trials' golden hashes: one binary, the same bits
+// on every x86-64 CPU.
 TEST(Determinism, NeatfaHashesAreTheSameAtEverySimdLevel) {
-  const std::string best = neat::simd_target();
-  for (const std::string& level : neat::simd_targets()) {
+  const std::string best = simd_target();
+  for (const std::string& level : simd_targets()) {
     SCOPED_TRACE(level);
-    neat::use_simd_target(level);
+    use_simd_target(level);
     for (const Golden& g : kGolden) {
       if (std::string(g.algorithm) == "neatfa") expect_golden(g);
     }
   }
-  neat::use_simd_target(best);
+  use_simd_target(best);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "algorithms/neatfa/neat/tasks/xor.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
+#include "common/simd.hpp"
 #include "tests/neat/neat_test_util.hpp"
 
 namespace forage::neat {

@@ -1,9 +1,6 @@
 // Highway compiles this file once per SIMD level (foreach_target.h re-includes it); HWY_ONCE
-// marks the part compiled once: the dispatch and the level selection.
-#define HWY_COMPILE_ALL_ATTAINABLE  // plain C++ (emu128) too, for the tests' comparison
-// AVX-512 with the Ice Lake / Zen 4 extensions as a level of its own; Highway 1.0 also needs it
-// to build with -march=native on such a CPU.
-#define HWY_WANT_AVX3_DL
+// marks the part compiled once: the dispatch.
+#include "common/hwy_targets.hpp"
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "algorithms/neatfa/neat/network_kernel.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
@@ -108,68 +105,20 @@ void ActivateFloats(Activation activation, float* x, int n) {
 HWY_AFTER_NAMESPACE();
 
 #if HWY_ONCE
-#include <cctype>
-#include <cstdlib>
-
-#include "common/error.hpp"
+#include "common/simd.hpp"
 
 namespace forage::neat {
 HWY_EXPORT(RunNetworkKernel);
 HWY_EXPORT(ActivateFloats);
 
-namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  return s;
-}
-
-int64_t target_named(const std::string& name) {
-  for (const int64_t t : hwy::SupportedAndGeneratedTargets()) {
-    if (lower(hwy::TargetName(t)) == name) return t;
-  }
-  std::string known;
-  for (const std::string& n : simd_targets()) known += (known.empty() ? "" : ", ") + n;
-  fail("FORAGE_SIMD: this CPU or build has no SIMD level '{}' (it has: {})", name, known);
-}
-
-// FORAGE_SIMD=<level> picks the level once, before the first step.
-void apply_environment_once() {
-  static const bool applied = [] {
-    if (const char* name = std::getenv("FORAGE_SIMD"); name && *name) use_simd_target(name);
-    return true;
-  }();
-  (void)applied;
-}
-
-}  // namespace
-
 void run_network_kernel(const NetworkKernelArgs& args) {
-  apply_environment_once();
+  apply_simd_environment();
   HWY_DYNAMIC_DISPATCH(RunNetworkKernel)(args);
 }
 
 void activate_floats(Activation a, float* x, int n) {
-  apply_environment_once();
+  apply_simd_environment();
   HWY_DYNAMIC_DISPATCH(ActivateFloats)(a, x, n);
-}
-
-std::vector<std::string> simd_targets() {
-  std::vector<std::string> names;
-  for (const int64_t t : hwy::SupportedAndGeneratedTargets())
-    names.push_back(lower(hwy::TargetName(t)));
-  return names;
-}
-
-std::string simd_target() {
-  apply_environment_once();
-  return simd_targets().front();
-}
-
-void use_simd_target(const std::string& name) {
-  hwy::SetSupportedTargetsForTest(0);  // choose among all the CPU has
-  hwy::SetSupportedTargetsForTest(target_named(lower(name)));
 }
 
 }  // namespace forage::neat

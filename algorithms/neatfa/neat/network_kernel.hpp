@@ -1,12 +1,9 @@
 #pragma once
-// The network's hot loop, compiled for every x86 SIMD level (Google Highway: SSSE3, SSE4,
-// AVX2, AVX-512 and plain C++) and dispatched at run time to the best one the CPU has. Every
-// level gives the same bits: each lane does the same IEEE operations in the same order (no
-// fused multiply-add, a sum per lane in connection order, the activation's exp from +, -, x,
-// / and a round-to-nearest), so a vector is only several lanes side by side.
-#include <string>
-#include <vector>
-
+// The network's hot loop, compiled for every x86 SIMD level (Google Highway; common/simd.hpp)
+// and dispatched at run time to the best one the CPU has. Every level gives the same bits: each
+// lane does the same IEEE operations in the same order (no fused multiply-add, a sum per lane in
+// connection order, the activation's exp from +, -, x, / and a round-to-nearest), so a vector
+// is only several lanes side by side.
 #include "algorithms/neatfa/neat/activation.hpp"
 
 namespace forage::neat {
@@ -30,13 +27,5 @@ void run_network_kernel(const NetworkKernelArgs& args);
 
 // The activation function over n floats in place, as the kernel computes it (for tests).
 void activate_floats(Activation a, float* x, int n);
-
-// The SIMD levels this CPU runs and this build has, best first (e.g. "avx3", "avx2", "sse4",
-// "ssse3", "emu128"), and the one in use.
-std::vector<std::string> simd_targets();
-std::string simd_target();
-// Runs the kernel at the named level from now on (for tests and `FORAGE_SIMD`); a UserError if
-// the CPU or the build lacks it.
-void use_simd_target(const std::string& name);
 
 }  // namespace forage::neat
