@@ -209,10 +209,8 @@ class NeighbourLists {
     // Every pair tested without branches (bit j of hits[i]: j is i's neighbour); then each
     // point's few hits sorted in.
     uint64_t hits[kMaxPairPoints];
-    for (std::size_t i = 0; i < count; ++i) {
-      const uint64_t mine = square_mask(xs_.data(), ys_.data(), padded, xs_[i], ys_[i], half_width);
-      hits[i] = mine & ~(uint64_t{1} << i);
-    }
+    square_masks(xs_.data(), ys_.data(), count, padded, half_width, hits);
+    for (std::size_t i = 0; i < count; ++i) hits[i] &= ~(uint64_t{1} << i);
     items_.clear();
     for (std::size_t i = 0; i < count; ++i) {
       const std::size_t first = items_.size();

@@ -13,7 +13,7 @@
 #include "algorithms/neatfa/synthetic_genome.hpp"
 #include "algorithms/registry.hpp"
 #include "arena/trial.hpp"
-#include "common/simd.hpp"
+#include "tests/simd_levels.hpp"
 
 namespace forage {
 namespace {
@@ -115,15 +115,11 @@ TEST(Determinism, GoldenTrialHashes) {
 // (AVX-512 down to plain C++) give the NeatFA trials' golden hashes: one binary, the same bits
 // on every x86-64 CPU.
 TEST(Determinism, NeatfaHashesAreTheSameAtEverySimdLevel) {
-  const std::string best = simd_target();
-  for (const std::string& level : simd_targets()) {
-    SCOPED_TRACE(level);
-    use_simd_target(level);
+  at_every_simd_level([] {
     for (const Golden& g : kGolden) {
       if (std::string(g.algorithm) == "neatfa") expect_golden(g);
     }
-  }
-  use_simd_target(best);
+  });
 }
 
 }  // namespace

@@ -7,14 +7,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <string>
 #include <vector>
 
 #include "arena/light_eyes.hpp"
 #include "common/portable_math.hpp"
 #include "common/portable_math_lanes.hpp"
 #include "common/rng.hpp"
-#include "common/simd.hpp"
+#include "tests/simd_levels.hpp"
 
 namespace forage {
 namespace {
@@ -28,18 +27,6 @@ bool same(double a, double b) {
          std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b);
 }
 
-// Runs `check` at every SIMD level, then restores the best.
-template <class F>
-void at_every_level(F check) {
-  const std::string best = simd_target();
-  for (const std::string& level : simd_targets()) {
-    SCOPED_TRACE(level);
-    use_simd_target(level);
-    check();
-  }
-  use_simd_target(best);
-}
-
 std::vector<double> special_values() {
   return {0.0,     -0.0,    kInf,    -kInf, kNaN,   std::numeric_limits<double>::denorm_min(),
           -1e-300, 1e-300,  1.0,     -1.0,  0.5,    709.78,
@@ -51,7 +38,7 @@ TEST(PortableMathLanes, ExpIsTheScalarExpAtEveryLevel) {
   std::vector<double> x = special_values();
   for (int i = 0; i <= 200000; ++i) x.push_back(-750.0 + 1465.0 * i / 200000);
   for (int i = 0; i <= 20000; ++i) x.push_back(-3.0 + 6.0 * i / 20000);  // the light's range
-  at_every_level([&] {
+  at_every_simd_level([&] {
     std::vector<double> got(x.size());
     pmath::exp_lanes(x, got);
     int wrong = 0;
@@ -82,7 +69,7 @@ TEST(PortableMathLanes, Atan2IsTheScalarAtan2AtEveryLevel) {
     y.push_back(k / 64.0);
     x.push_back(1.0);
   }
-  at_every_level([&] {
+  at_every_simd_level([&] {
     std::vector<double> got(y.size());
     pmath::atan2_lanes(y, x, got);
     int wrong = 0;
@@ -116,7 +103,7 @@ TEST(PortableMathLanes, LightEyesAreTheScalarEyesAtEveryLevel) {
   poses.push_back(RobotPose::at({0.0, 0.0}, 0.5));
   poses.push_back(RobotPose::at({-0.0, 1e-9}, -kPi));
   const double height = 0.5;
-  at_every_level([&] {
+  at_every_simd_level([&] {
     LightLanes light;
     light.resize(poses.size());
     for (std::size_t i = 0; i < poses.size(); ++i) light.set(i, poses[i]);

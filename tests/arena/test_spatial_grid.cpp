@@ -7,8 +7,10 @@
 
 #include "arena/pheromones.hpp"
 #include "arena/spatial_grid.hpp"
+#include "arena/square_mask.hpp"
 #include "arena/world.hpp"
 #include "common/rng.hpp"
+#include "tests/simd_levels.hpp"
 #include "tests/test_helpers.hpp"
 
 namespace forage {
@@ -81,7 +83,7 @@ TEST(NeighbourLists, PairBuilderGivesTheGridsListsInTheGridsOrder) {
 
 // The vector path against the plain comparisons, with points on the square's edges (where the
 // rounding of the difference decides), just beyond them, and the NaN padding (never inside).
-TEST(SquareMask, MatchesThePlainTestBitForBit) {
+void check_square_masks() {
   Rng rng(5);
   const double half = 0.25;
   for (std::size_t count = 1; count <= 64; ++count) {
@@ -106,7 +108,21 @@ TEST(SquareMask, MatchesThePlainTestBitForBit) {
       expected |= uint64_t{in} << j;
     }
     EXPECT_EQ(square_mask(xs.data(), ys.data(), padded, x, y, half), expected) << count;
+    // Every row of the pair test at once: row i is the square around point i.
+    std::vector<uint64_t> rows(count);
+    square_masks(xs.data(), ys.data(), count, padded, half, rows.data());
+    for (std::size_t i = 0; i < count; ++i) {
+      uint64_t row = 0;
+      for (std::size_t j = 0; j < count; ++j) {
+        row |= uint64_t{std::abs(xs[j] - xs[i]) <= half && std::abs(ys[j] - ys[i]) <= half} << j;
+      }
+      EXPECT_EQ(rows[i], row) << count << " points, row " << i;
+    }
   }
+}
+
+TEST(SquareMask, MatchesThePlainTestBitForBitAtEverySimdLevel) {
+  at_every_simd_level(check_square_masks);
 }
 
 TEST(Pheromones, HintChangesNoAnswer) {

@@ -12,8 +12,8 @@
 #include "algorithms/neatfa/neat/tasks/xor.hpp"
 #include "common/error.hpp"
 #include "common/rng.hpp"
-#include "common/simd.hpp"
 #include "tests/neat/neat_test_util.hpp"
+#include "tests/simd_levels.hpp"
 
 namespace forage::neat {
 namespace {
@@ -151,7 +151,6 @@ TEST(NeatNetwork, BatchEqualsOneLaneAtATime) {
 // Every SIMD level the CPU runs (AVX-512 down to plain C++) computes the same bits: the
 // activations over a dense grid, and 40 steps of a recurrent network over 37 lanes.
 TEST(NeatNetwork, EverySimdLevelGivesTheSameBits) {
-  const std::string best = simd_target();
   std::vector<float> grid(100001);
   for (std::size_t i = 0; i < grid.size(); ++i) grid[i] = -30.0f + 60.0f * i / (grid.size() - 1);
   const Genome g = random_recurrent_genome(11, 5, 3, 20, 90);
@@ -177,14 +176,11 @@ TEST(NeatNetwork, EverySimdLevelGivesTheSameBits) {
     return values;
   };
   const std::vector<float> reference = run();
-  for (const std::string& level : simd_targets()) {
-    use_simd_target(level);
+  at_every_simd_level([&] {
     const std::vector<float> values = run();
     ASSERT_EQ(values.size(), reference.size());
-    EXPECT_EQ(std::memcmp(values.data(), reference.data(), values.size() * sizeof(float)), 0)
-        << level;
-  }
-  use_simd_target(best);
+    EXPECT_EQ(std::memcmp(values.data(), reference.data(), values.size() * sizeof(float)), 0);
+  });
   EXPECT_THROW(use_simd_target("no-such-level"), UserError);
 }
 
