@@ -5,12 +5,10 @@
 // fresh context gives the same observations and steps as a used one, only with more look-ups.
 // A context is made for one world; observe() and step() refuse another world's.
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "arena/geometry.hpp"
 #include "arena/light_eyes.hpp"
-#include "arena/observation.hpp"
 
 namespace forage {
 
@@ -22,8 +20,6 @@ class StepContext {
 
  private:
   friend class World;
-  friend void observe_batch(std::span<const World* const>, std::span<const uint8_t>, unsigned,
-                            std::span<RobotObservation>, std::span<StepContext>, LightLanes&);
   const World* world_;
   // Per robot, the pheromone marker its last "pheromone here" sensing and its last
   // lay-clearance check found: PheromoneField::any_within hints.

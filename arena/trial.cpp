@@ -60,8 +60,9 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
   std::unique_ptr<SwarmController> controller = algorithm.make_controller();
   controller->begin(contexts);
   if (observer) {
-    for (std::size_t t = 0; t < k_trials; ++t)
+    for (std::size_t t = 0; t < k_trials; ++t) {
       observer->on_start(static_cast<int>(t), *worlds[t], *controller);
+    }
   }
 
   std::vector<uint8_t> active(k_trials, 1);

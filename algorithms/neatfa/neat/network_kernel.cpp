@@ -7,6 +7,7 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <numeric>
 
 #include "algorithms/neatfa/neat/network_kernel.hpp"
 
@@ -60,29 +61,45 @@ HWY_INLINE Floats Activate(FloatTag d, const Logistic& f, Floats x) {
   return hn::Set(d, f.c) / (hn::Set(d, 1.0f) + e) - hn::Set(d, f.b);
 }
 
-// Lanes in passes of up to 32 (2 AVX-512 vectors, 8 SSE ones; 8 lanes in plain C++): several
-// independent sums per node hide the latency of the additions.
-constexpr int kPassLanes = 32;
-constexpr int kMaxVectors = 8;
-
-void RunNetworkKernel(const NetworkKernelArgs& a) {
+// Every computed node over `kVectors` vectors of lanes from `base` on, their sums kept in
+// registers (the vector count is a constant, so the loops over vectors unroll).
+template <int kVectors>
+HWY_INLINE void RunPass(const NetworkKernelArgs& a, const Logistic& f, int base) {
   const FloatTag d;
   const int width = static_cast<int>(hn::Lanes(d));
-  const int vectors = std::min({a.stride, kPassLanes, kMaxVectors * width}) / width;
-  const int pass = vectors * width;  // divides the stride (a multiple of 16)
+  for (int k = 0; k < a.computed; ++k) {
+    Floats acc[kVectors];
+    for (int v = 0; v < kVectors; ++v) acc[v] = hn::Zero(d);
+    for (int c = a.begin[k]; c < a.begin[k + 1]; ++c) {
+      const Floats w = hn::Set(d, a.weight[c]);
+      const float* src = a.values + static_cast<std::size_t>(a.source[c]) * a.stride + base;
+      for (int v = 0; v < kVectors; ++v) acc[v] = acc[v] + w * hn::LoadU(d, src + v * width);
+    }
+    float* dst = a.out + static_cast<std::size_t>(a.recurrent ? k : a.column[k]) * a.stride + base;
+    for (int v = 0; v < kVectors; ++v) hn::StoreU(Activate(d, f, acc[v]), d, dst + v * width);
+  }
+}
+
+// Lanes in passes of up to 8 vectors (a 64-lane batch in one pass of 4 AVX-512 vectors; 8 SSE
+// vectors take 32 lanes, plain C++ 8): the more independent sums a node has, the better they
+// hide the latency of the additions. A lane's sum is the same in any pass.
+void RunNetworkKernel(const NetworkKernelArgs& a) {
+  const int width = static_cast<int>(hn::Lanes(FloatTag()));
+  const int pass = std::gcd(a.stride, 8 * width);  // whole vectors dividing the stride
   const Logistic f = logistic_of(a.activation);
   for (int base = 0; base < a.stride; base += pass) {
-    for (int k = 0; k < a.computed; ++k) {
-      Floats acc[kMaxVectors];
-      for (int v = 0; v < vectors; ++v) acc[v] = hn::Zero(d);
-      for (int c = a.begin[k]; c < a.begin[k + 1]; ++c) {
-        const Floats w = hn::Set(d, a.weight[c]);
-        const float* src = a.values + static_cast<std::size_t>(a.source[c]) * a.stride + base;
-        for (int v = 0; v < vectors; ++v) acc[v] = acc[v] + w * hn::LoadU(d, src + v * width);
-      }
-      float* dst =
-          a.out + static_cast<std::size_t>(a.recurrent ? k : a.column[k]) * a.stride + base;
-      for (int v = 0; v < vectors; ++v) hn::StoreU(Activate(d, f, acc[v]), d, dst + v * width);
+    switch (pass / width) {  // a power of two: the stride is 16 or a multiple of 32
+      case 1:
+        RunPass<1>(a, f, base);
+        break;
+      case 2:
+        RunPass<2>(a, f, base);
+        break;
+      case 4:
+        RunPass<4>(a, f, base);
+        break;
+      default:
+        RunPass<8>(a, f, base);
     }
   }
 }
