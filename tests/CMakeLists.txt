@@ -13,6 +13,12 @@ set(layer_libraries_arena forage_arena forage_arena_io)
 set(layer_libraries_algorithms forage_algorithms)
 set(layer_libraries_experiments forage_cli_lib)
 
+# Each build tree's tests keep their scratch files (GoogleTest's TempDir()) in a folder of their
+# own, not in /tmp: two test runs on one machine (two clones, two presets) would otherwise write
+# the same folders at once.
+set(test_scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+file(MAKE_DIRECTORY ${test_scratch})
+
 foreach(layer neat arena algorithms experiments)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/test_*.cpp)
   foreach(src ${test_sources})
@@ -27,7 +33,8 @@ foreach(layer neat arena algorithms experiments)
       FORAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       FORAGE_BINARY="$<TARGET_FILE:forage>"
       FORAGE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${layer})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS ${layer}
+      ENVIRONMENT "TEST_TMPDIR=${test_scratch}")
   endforeach()
 endforeach()
 
