@@ -78,7 +78,7 @@ class PheromoneField {
   // before first_live_ are dropped in bulk once they are half the vector.
   std::vector<Marker> markers_;
   std::size_t first_live_ = 0;
-  int64_t base_serial_ = 0;  // serial of markers_[0]
+  int64_t base_serial_ = 0;      // serial of markers_[0]
   std::vector<Marker> requeue_;  // expire()'s scratch
   int64_t now_ = 0;              // the tick of the last expire()
   double decay_per_tick_ = 0.0;

@@ -36,7 +36,8 @@ class Box2dEngine final : public PhysicsEngine {
     disc.m_radius = static_cast<float>(c.robot_radius_m);
     b2FixtureDef fixture;
     fixture.shape = &disc;
-    fixture.density = static_cast<float>(c.robot_mass_kg / (kPi * c.robot_radius_m * c.robot_radius_m));
+    fixture.density =
+        static_cast<float>(c.robot_mass_kg / (kPi * c.robot_radius_m * c.robot_radius_m));
     fixture.friction = static_cast<float>(c.box2d_friction);
     fixture.restitution = 0.0f;
     bodies_.reserve(initial.size());
@@ -72,7 +73,8 @@ class Box2dEngine final : public PhysicsEngine {
       const Vec2 chord = (1.0 / dt_) * (free.position - poses[i].position);
       const double omega = (wheels[i].right_mps - wheels[i].left_mps) / separation_;
       controls_[i]->SetTransform(bodies_[i]->GetPosition(), bodies_[i]->GetAngle());
-      controls_[i]->SetLinearVelocity(b2Vec2(static_cast<float>(chord.x), static_cast<float>(chord.y)));
+      controls_[i]->SetLinearVelocity(
+          b2Vec2(static_cast<float>(chord.x), static_cast<float>(chord.y)));
       controls_[i]->SetAngularVelocity(static_cast<float>(omega));
     }
     world_.Step(static_cast<float>(dt_), velocity_iterations_, position_iterations_);

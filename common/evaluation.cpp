@@ -30,7 +30,8 @@ class ThreadBackend final : public EvaluationBackend {
     cache_.use(job);
     const JobRunner& runner = cache_.runner();
     std::vector<std::string> results(payloads.size());
-    parallel_for(payloads.size(), threads_, [&](std::size_t i) { results[i] = runner(payloads[i]); });
+    parallel_for(payloads.size(), threads_,
+                 [&](std::size_t i) { results[i] = runner(payloads[i]); });
     return results;
   }
 

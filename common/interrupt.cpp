@@ -21,8 +21,14 @@ void install_stop_handlers() {
   std::signal(SIGTERM, on_stop_signal);
 }
 
-bool stop_requested() { return g_stop.load(); }
-void request_stop() { g_stop = true; }
-void clear_stop_request() { g_stop = false; }
+bool stop_requested() {
+  return g_stop.load();
+}
+void request_stop() {
+  g_stop = true;
+}
+void clear_stop_request() {
+  g_stop = false;
+}
 
 }  // namespace forage

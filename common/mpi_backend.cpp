@@ -259,8 +259,8 @@ class MpiBackend final : public EvaluationBackend {
     auto post = [&](int dest, Tag tag, std::string bytes) {
       sends.emplace_back(std::move(bytes), MPI_REQUEST_NULL);
       auto& [buffer, request] = sends.back();
-      MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, dest, tag,
-                MPI_COMM_WORLD, &request);
+      MPI_Isend(buffer.data(), static_cast<int>(buffer.size()), MPI_BYTE, dest, tag, MPI_COMM_WORLD,
+                &request);
     };
     Backoff backoff;
     while (round.done.load() < round.payloads.size() && !round.stop) {
@@ -333,9 +333,13 @@ class MpiBackend final : public EvaluationBackend {
 
 }  // namespace
 
-bool mpi_built() { return true; }
+bool mpi_built() {
+  return true;
+}
 
-bool mpi_active() { return g_active; }
+bool mpi_active() {
+  return g_active;
+}
 
 int run_mpi_aware(int argc, char** argv, int (*command)(int, char**)) {
   if (!launched_by_mpirun()) return command(argc, argv);

@@ -7,9 +7,13 @@
 
 namespace forage {
 
-bool mpi_built() { return false; }
+bool mpi_built() {
+  return false;
+}
 
-bool mpi_active() { return false; }
+bool mpi_active() {
+  return false;
+}
 
 int run_mpi_aware(int argc, char** argv, int (*command)(int, char**)) {
   if (launched_by_mpirun()) {

@@ -13,7 +13,9 @@ namespace {
 int g_processes_per_node = 1;
 }
 
-void set_processes_per_node(int processes) { g_processes_per_node = std::max(processes, 1); }
+void set_processes_per_node(int processes) {
+  g_processes_per_node = std::max(processes, 1);
+}
 
 int default_thread_count() {
   const int hw = static_cast<int>(std::thread::hardware_concurrency());

@@ -22,7 +22,8 @@ class Settings {
   std::string take_string(std::string_view key, const std::string& fallback);
   // The index in `choices` of the value (the fallback's if absent); any other value is an error
   // listing the choices.
-  int take_choice(std::string_view key, int fallback, std::initializer_list<std::string_view> choices);
+  int take_choice(std::string_view key, int fallback,
+                  std::initializer_list<std::string_view> choices);
   double take_number(std::string_view key, double fallback, double lo, double hi);
   int take_int(std::string_view key, int fallback, int lo, int hi);
   bool take_bool(std::string_view key, bool fallback);

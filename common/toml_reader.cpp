@@ -11,7 +11,10 @@ namespace forage {
 
 TomlReader::TomlReader(std::shared_ptr<const toml::table> root, const toml::table* table,
                        std::shared_ptr<const std::string> source, std::string prefix)
-    : root_(std::move(root)), table_(table), source_(std::move(source)), prefix_(std::move(prefix)) {}
+    : root_(std::move(root)),
+      table_(table),
+      source_(std::move(source)),
+      prefix_(std::move(prefix)) {}
 
 TomlReader TomlReader::from_string(std::string_view text, std::string source_name) {
   auto source = std::make_shared<const std::string>(std::move(source_name));
@@ -47,7 +50,9 @@ void TomlReader::error(std::string_view key, std::string_view message) const {
   fail("{}: {}: {}", *source_, path_of(key), message);
 }
 
-bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
+bool TomlReader::has(std::string_view key) const {
+  return table_->contains(key);
+}
 
 const toml::node* TomlReader::lookup(std::string_view key) {
   const toml::node* n = table_->get(key);

@@ -35,7 +35,8 @@ class TomlReader {
   // configuration can write outside its output folder.
   bool get_name(std::string_view key, std::string& value);
   // A string that must be one of `choices`.
-  bool get_choice(std::string_view key, std::string& value, const std::vector<std::string>& choices);
+  bool get_choice(std::string_view key, std::string& value,
+                  const std::vector<std::string>& choices);
   bool get(std::string_view key, std::vector<std::string>& value);
   bool get(std::string_view key, std::vector<int>& value, int lo, int hi);
   bool get(std::string_view key, std::vector<double>& value, double lo, double hi);

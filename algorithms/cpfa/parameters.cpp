@@ -12,25 +12,27 @@ namespace forage {
 namespace {
 
 // The SPEC 3 table, in gene order, and the field each parameter fills.
-const ParameterSpace kSpace{
-    "cpfa",
-    "CPFA",
-    {
-        {"p_s", "probability of switching to search", 0.0, 1.0},
-        {"p_r", "probability of returning to nest", 0.0, 1.0},
-        {"omega_rad", "uninformed search variation (rad)", 0.0, 4 * kPi},
-        {"lambda_id", "rate of informed search decay (per step)", 0.0, 20.0,
-         InitialDraw::exponential, 5.0},
-        {"lambda_sf", "rate of site fidelity", 0.0, 20.0},
-        {"lambda_lp", "rate of laying pheromone", 0.0, 20.0},
-        {"lambda_pd_per_s", "rate of pheromone decay (per second)", 0.0, 20.0,
-         InitialDraw::exponential, 10.0},
-    }};
+const ParameterSpace kSpace{"cpfa",
+                            "CPFA",
+                            {
+                                {"p_s", "probability of switching to search", 0.0, 1.0},
+                                {"p_r", "probability of returning to nest", 0.0, 1.0},
+                                {"omega_rad", "uninformed search variation (rad)", 0.0, 4 * kPi},
+                                {"lambda_id", "rate of informed search decay (per step)", 0.0, 20.0,
+                                 InitialDraw::exponential, 5.0},
+                                {"lambda_sf", "rate of site fidelity", 0.0, 20.0},
+                                {"lambda_lp", "rate of laying pheromone", 0.0, 20.0},
+                                {"lambda_pd_per_s", "rate of pheromone decay (per second)", 0.0,
+                                 20.0, InitialDraw::exponential, 10.0},
+                            }};
 
-constexpr double CpfaParams::*kFields[] = {
-    &CpfaParams::p_s,       &CpfaParams::p_r,       &CpfaParams::omega_rad,
-    &CpfaParams::lambda_id, &CpfaParams::lambda_sf, &CpfaParams::lambda_lp,
-    &CpfaParams::lambda_pd_per_s};
+constexpr double CpfaParams::*kFields[] = {&CpfaParams::p_s,
+                                           &CpfaParams::p_r,
+                                           &CpfaParams::omega_rad,
+                                           &CpfaParams::lambda_id,
+                                           &CpfaParams::lambda_sf,
+                                           &CpfaParams::lambda_lp,
+                                           &CpfaParams::lambda_pd_per_s};
 
 }  // namespace
 

@@ -1,8 +1,9 @@
 #pragma once
 // The seven CPFA parameters (SPEC 3), their bounds and the GA's initial draws, and the small
-// TOML files that hold a parameter set (written by the tuners: parameter_space.hpp). Units are part of the names: omega is in radians (the
-// CPFA-ARGoS XML files give degrees), lambda_pd is per simulated second, lambda_id per
-// informed search step; the other two rates are the Poisson means of the nest decisions.
+// TOML files that hold a parameter set (written by the tuners: parameter_space.hpp). Units are part
+// of the names: omega is in radians (the CPFA-ARGoS XML files give degrees), lambda_pd is per
+// simulated second, lambda_id per informed search step; the other two rates are the Poisson means
+// of the nest decisions.
 #include <filesystem>
 #include <string>
 #include <string_view>

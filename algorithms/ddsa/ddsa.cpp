@@ -3,7 +3,6 @@
 #include "algorithms/ddsa/ddsa_brain.hpp"
 #include "arena/per_robot_controller.hpp"
 
-
 namespace forage {
 namespace {
 

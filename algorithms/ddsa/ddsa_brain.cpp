@@ -4,7 +4,6 @@
 
 #include "algorithms/ddsa/spiral_plan.hpp"
 
-
 namespace forage {
 
 namespace {

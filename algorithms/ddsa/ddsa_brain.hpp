@@ -16,10 +16,10 @@ namespace forage {
 struct DdsaParams {
   double gap_m = 0.16;
   double area_half_m = 4.9;
-  int max_circuits = 0;         // 0: until the rings leave the area
-  bool clamp_outside = false;   // waypoints outside the area moved onto its edge (iros2016)
+  int max_circuits = 0;        // 0: until the rings leave the area
+  bool clamp_outside = false;  // waypoints outside the area moved onto its edge (iros2016)
   ReturnTo return_to = ReturnTo::centre;
-  bool look_always = false;     // look for seeds in every phase (the first SPEC's rule)
+  bool look_always = false;  // look for seeds in every phase (the first SPEC's rule)
   // return_to = rim: back on the path once this near the remembered waypoint.
   double resume_radius_m = 0.25;
   NavigationParams navigation;

@@ -36,7 +36,8 @@ struct NavigationParams {
   int avoid_drive_ticks = 8;
   double area_half_m = 4.915;  // targets outside the square are deflected (see below)
   double wall_half_m = 5.0;    // the walls, for "a target next to a wall"
-  double wall_reach_m = 0.185;  // robot radius + range reach: a target this near a wall is next to it
+  double wall_reach_m =
+      0.185;  // robot radius + range reach: a target this near a wall is next to it
 };
 
 // Where a returning robot turns back (CPFA, DDSA): at the nest centre after the drop (the

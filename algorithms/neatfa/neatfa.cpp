@@ -159,10 +159,9 @@ std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& s, const Wo
   if (!file && !inline_genome && !std::filesystem::exists(path)) {
     fail("neatfa needs a genome: --genome FILE (no committed general controller at {})", path);
   }
-  neat::Genome genome =
-      inline_genome
-          ? neat::genome_from_json(parse_json(*inline_genome, "setting genome_json"), path)
-          : neat::load_genome(path);
+  neat::Genome genome = inline_genome ? neat::genome_from_json(
+                                            parse_json(*inline_genome, "setting genome_json"), path)
+                                      : neat::load_genome(path);
   if (grow_nodes > 0 || grow_connections > 0) {
     genome =
         grow_genome(genome, grow_nodes > 0 ? grow_nodes : static_cast<int>(genome.nodes.size()),

@@ -26,14 +26,15 @@ struct NeatfaOptions {
 unsigned parse_input_groups(const std::string& names);
 
 // A genome that is not 16 inputs / 3 outputs is a UserError naming `where`.
-std::shared_ptr<const Algorithm> make_neatfa(const neat::Genome& genome, const NeatfaOptions& options,
-                                             const WorldConfig& world,
+std::shared_ptr<const Algorithm> make_neatfa(const neat::Genome& genome,
+                                             const NeatfaOptions& options, const WorldConfig& world,
                                              const std::string& where = "genome");
 
 // Registry entry. Settings: genome (a genome JSON file; default the committed general
 // controller, results/neatfa/general/champion.json), lay_pheromones, zero_inputs, and for
 // benchmarks synthetic_nodes / synthetic_connections (a random network of that size).
-std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& settings, const WorldConfig& world);
+std::shared_ptr<const Algorithm> make_neatfa_from_settings(Settings& settings,
+                                                           const WorldConfig& world);
 
 // The committed general controller's path (the default genome).
 std::string default_neatfa_genome_path();

@@ -16,7 +16,9 @@ struct RandomWalkParams {
 class RandomWalkBrain {
  public:
   RandomWalkBrain(const RandomWalkParams& p, const TrialContext& t, int robot)
-      : p_(&p), nav_(p.navigation), rng_(derive_seed(t.trial_seed, {kTagController, uint64_t(robot)})) {}
+      : p_(&p),
+        nav_(p.navigation),
+        rng_(derive_seed(t.trial_seed, {kTagController, uint64_t(robot)})) {}
 
   RobotCommand step(const RobotObservation& o, const World&) {
     if (o.holding != homing_ || nav_.arrived()) {
@@ -24,8 +26,8 @@ class RandomWalkBrain {
       if (homing_) {
         nav_.go_to({0.0, 0.0}, o);
       } else {
-        nav_.go_to(o.position + p_->step_m * unit(o.heading_rad + rng_.normal(0, p_->turn_stddev_rad)),
-                   o);
+        nav_.go_to(
+            o.position + p_->step_m * unit(o.heading_rad + rng_.normal(0, p_->turn_stddev_rad)), o);
       }
     }
     return nav_.step(o);

@@ -46,9 +46,11 @@ void experiment(const ExperimentCliOptions& o) {
 
 void add_experiment_command(CLI::App& app) {
   auto opts = std::make_shared<ExperimentCliOptions>();
-  CLI::App* c = app.add_subcommand("experiment", "Run an experiment definition (experiments/*.toml)");
+  CLI::App* c =
+      app.add_subcommand("experiment", "Run an experiment definition (experiments/*.toml)");
   c->add_option("file", opts->file, "Experiment definition (TOML)")->required()->check(non_empty());
-  c->add_option("--scale", opts->scale, "Named budget: paper, smoke, or one the file defines")->capture_default_str();
+  c->add_option("--scale", opts->scale, "Named budget: paper, smoke, or one the file defines")
+      ->capture_default_str();
   c->add_option("--out", opts->out, "Output folder (default: out/NAME-SCALE)")->check(non_empty());
   add_threads_option(*c, opts->threads);
   c->add_flag("--resume", opts->resume,

@@ -1,7 +1,7 @@
 // forage plot DIR: the paper's figures from an experiment's CSVs (results/plot.py).
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -48,8 +48,9 @@ void draw_pictures(const std::string& out) {
       run_or_fail(quoted(self) + " run -a " + algorithm + " -d " + distribution +
                       " -n 6 -s 1 --trace " + quoted(trace) + " --trace-every 4 > /dev/null",
                   "the traced run of " + name);
-      run_or_fail(python() + " " + quoted(src + "/results/plot_arena.py") + " " + quoted(trace) + " " +
-                      quoted(out + "/" + name + ".png") + " --title " + quoted(name + ", 6 robots, 30 min"),
+      run_or_fail(python() + " " + quoted(src + "/results/plot_arena.py") + " " + quoted(trace) +
+                      " " + quoted(out + "/" + name + ".png") + " --title " +
+                      quoted(name + ", 6 robots, 30 min"),
                   "plot_arena.py for " + name);
       std::filesystem::remove(trace);
       std::printf("%s/%s.png\n", out.c_str(), name.c_str());
@@ -74,7 +75,10 @@ void plot_results(const std::vector<std::string>& dirs, const std::string& out) 
   for (const auto& d : dirs) cmd += " " + quoted(d);
   if (!out.empty()) cmd += " --out " + quoted(out);
   const int status = std::system(cmd.c_str());
-  if (status != 0) fail("plot: results/plot.py failed (is python3-matplotlib installed? scripts/bootstrap installs it)");
+  if (status != 0)
+    fail(
+        "plot: results/plot.py failed (is python3-matplotlib installed? scripts/bootstrap installs "
+        "it)");
 }
 
 void add_plot_command(CLI::App& app) {
@@ -90,7 +94,8 @@ void add_plot_command(CLI::App& app) {
                 "NeatFA network, into this folder")
       ->check(non_empty());
   c->callback([dirs, out, pictures] {
-    if (dirs->empty() && pictures->empty()) fail("plot: name experiment folders, or --pictures DIR");
+    if (dirs->empty() && pictures->empty())
+      fail("plot: name experiment folders, or --pictures DIR");
     if (!dirs->empty()) plot_results(*dirs, *out);
     if (!pictures->empty()) draw_pictures(*pictures);
   });

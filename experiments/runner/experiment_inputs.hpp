@@ -16,8 +16,8 @@ namespace forage {
 // trained in.
 toml::table world_table(const ExperimentSpec& spec, const Budget& budget);
 
-// A scale's budget as the manifest records it, trainer by trainer in registry order (also the resume check's
-// "scales.NAME" entry).
+// A scale's budget as the manifest records it, trainer by trainer in registry order (also the
+// resume check's "scales.NAME" entry).
 nlohmann::ordered_json budget_json(const Budget& b);
 
 // The inputs of a run of `spec` at `scale`, keyed as in the file ("scales.NAME.eval_trials",

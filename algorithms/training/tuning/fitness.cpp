@@ -13,8 +13,8 @@ std::vector<double> ParameterFitness::evaluate(std::span<const Candidate> candid
   const EvaluationSettings& e = config_->evaluation;
   std::vector<std::string> payloads;
   for (const Candidate& c : candidates) {
-    TrialsRequest request{space_->algorithm, genes_to_settings(*space_, c.genes), e.robots,
-                          e.physics, {}, {}};
+    TrialsRequest request{
+        space_->algorithm, genes_to_settings(*space_, c.genes), e.robots, e.physics, {}, {}};
     // One trial a payload: the threads (and ranks) share a candidate's trials.
     for (uint64_t seed : c.trial_seeds) {
       request.trials = {{seed, e.distribution}};

@@ -1,6 +1,6 @@
 #pragma once
-// The genetic operators of SPEC 3's GA over the genes of a parameter space: tournament selection, uniform
-// crossover, per-gene Gaussian mutation clamped to the bounds, elitism.
+// The genetic operators of SPEC 3's GA over the genes of a parameter space: tournament selection,
+// uniform crossover, per-gene Gaussian mutation clamped to the bounds, elitism.
 #include <span>
 #include <vector>
 

@@ -68,7 +68,8 @@ TuningResult run_ga(const ParameterSpace& space, const TuningConfig& config,
               fmt::format("best of generation {} of {}, on its own {} fresh trials", g,
                           ga.generations, config.evaluation.trials)};
     const double wall =
-        wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        wall_before +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     p.rows.push_back(summarize_row(g, f, fitness.evaluations(), wall));
     p.evaluations = fitness.evaluations();
     if (g + 1 < ga.generations) {

@@ -28,7 +28,8 @@ struct Objective {
       : space(&s),
         config(&c),
         fitness(backend, s, c),
-        environments(environment_seeds(derive_seed(c.seed, {kTagEnvironment}), c.evaluation.trials)),
+        environments(
+            environment_seeds(derive_seed(c.seed, {kTagEnvironment}), c.evaluation.trials)),
         observer(o) {}
 
   const ParameterSpace* space;
@@ -39,13 +40,13 @@ struct Objective {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   double wall_before = 0.0;
   TuningResult result;
-  std::vector<Genes> points;            // every point evaluated, in order
-  std::vector<double> values;           // and its fitness
+  std::vector<Genes> points;             // every point evaluated, in order
+  std::vector<double> values;            // and its fitness
   std::vector<TuningRow> replayed_rows;  // a resumed run's rows, reported already
   std::vector<Genes> replayed_points;    // and the points it evaluated, with their fitness
   std::vector<double> replayed_values;
-  std::size_t replay = 0;                // points answered from the checkpoint
-  std::vector<double> block;             // fitness values since the last row
+  std::size_t replay = 0;     // points answered from the checkpoint
+  std::vector<double> block;  // fitness values since the last row
   std::exception_ptr error;
 
   long evaluations() const { return static_cast<long>(points.size()); }
@@ -55,7 +56,8 @@ struct Objective {
     TuningProgress& p = result.progress;
     const std::size_t r = p.rows.size();
     const double wall =
-        wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        wall_before +
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     p.rows.push_back(r < replayed_rows.size()
                          ? replayed_rows[r]
                          : summarize_row(static_cast<int>(r), block, evaluations(), wall));
@@ -69,8 +71,9 @@ struct Objective {
     double f = 0.0;
     if (replay < replayed_values.size()) {
       if (genes != replayed_points[replay]) {
-        fail("tuning checkpoint: NLopt asked for other points than the run it resumes (another "
-             "NLopt version?); start the run again");
+        fail(
+            "tuning checkpoint: NLopt asked for other points than the run it resumes (another "
+            "NLopt version?); start the run again");
       }
       f = replayed_values[replay++];
     } else {

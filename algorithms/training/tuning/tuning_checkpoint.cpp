@@ -23,13 +23,13 @@ TuningRow row_from(const json& j, const std::string& where) {
   for (const json& v : j) {
     if (!v.is_number()) fail("{}: a row is an array of 5 numbers", where);
   }
-  return {static_cast<int>(json_field::element(j, 0, where, 0, std::numeric_limits<int>::max())),
-          j[1].get<double>(),
-          j[2].get<double>(),
-          j[3].get<double>(),
-          static_cast<long>(
-              json_field::element(j, 4, where, 0, std::numeric_limits<int64_t>::max())),
-          0.0};
+  return {
+      static_cast<int>(json_field::element(j, 0, where, 0, std::numeric_limits<int>::max())),
+      j[1].get<double>(),
+      j[2].get<double>(),
+      j[3].get<double>(),
+      static_cast<long>(json_field::element(j, 4, where, 0, std::numeric_limits<int64_t>::max())),
+      0.0};
 }
 
 }  // namespace
@@ -38,13 +38,14 @@ void save_tuning_checkpoint(const std::filesystem::path& file, const std::string
                             const TuningProgress& p) {
   json rows = json::array();
   for (const TuningRow& r : p.rows) rows.push_back(row_json(r));
-  const json ck{{"format", kFormat},
-                {"version", 1},
-                {"config_text", config_text},
-                {"rows", rows},
-                {"best", {{"genes", p.best.genes}, {"fitness", p.best.fitness}, {"how", p.best.how}}},
-                {"evaluations", p.evaluations},
-                {"state", p.state}};
+  const json ck{
+      {"format", kFormat},
+      {"version", 1},
+      {"config_text", config_text},
+      {"rows", rows},
+      {"best", {{"genes", p.best.genes}, {"fitness", p.best.fitness}, {"how", p.best.how}}},
+      {"evaluations", p.evaluations},
+      {"state", p.state}};
   write_file_atomically(file, ck.dump());
 }
 
@@ -55,8 +56,8 @@ TuningProgress load_tuning_checkpoint(const std::filesystem::path& file,
   if (!ck.is_object() || ck.value("format", "") != kFormat) {
     fail("{}: not a forage tuning checkpoint (\"format\" must be \"{}\")", where, kFormat);
   }
-  json_field::only_keys(ck, {"format", "version", "config_text", "rows", "best", "evaluations", "state"},
-                        where);
+  json_field::only_keys(
+      ck, {"format", "version", "config_text", "rows", "best", "evaluations", "state"}, where);
   if (json_field::integer(ck, "version", where) != 1) fail("{}.version: unsupported", where);
   if (json_field::string(ck, "config_text", where) != config_text) {
     fail("{}: the run was started with a different configuration (see config.toml beside it)",

@@ -1,6 +1,7 @@
 #pragma once
-// The configuration of a parameter tuning run (`forage evolve cpfa --config FILE`, `forage evolve levy ...`): which tuner, its
-// budget, and the evaluation (swarm, distribution, trials, world) that defines the fitness.
+// The configuration of a parameter tuning run (`forage evolve cpfa --config FILE`, `forage evolve
+// levy ...`): which tuner, its budget, and the evaluation (swarm, distribution, trials, world) that
+// defines the fitness.
 //
 //   [tuner]       kind = "ga" | "nlopt", seed
 //   [evaluation]  robots, distribution, trials (per evaluation), physics
