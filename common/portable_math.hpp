@@ -17,9 +17,9 @@ namespace detail {
 
 // Nearest integer (ties to even) of |x| < 2^51, as a double: adding and removing 1.5 * 2^52
 // rounds away the fraction in the default rounding mode.
+inline constexpr double kRoundShift = 0x1.8p52;
 inline double round_to_integer(double x) {
-  constexpr double kShift = 0x1.8p52;
-  return (x + kShift) - kShift;
+  return (x + kRoundShift) - kRoundShift;
 }
 
 // 2^k for an integer k in [-1022, 1023], built from its bits.
@@ -35,11 +35,22 @@ inline double horner(double z, const double (&c)[N]) {
   return p;
 }
 
-// exp(r) for |r| <= ln 2 / 2: Taylor to degree 13 (the remainder is below 2^-60).
+// The constants below are shared with the vector versions (portable_math_lanes-inl.h), which
+// must compute the same bits.
+
+// exp: x = k ln 2 + r, k the nearest integer of x log2(e); ln 2 in two parts, the first with 32
+// significant bits, so k * its first part is exact. Beyond [kExpMin, kExpMax]: 0 and infinity.
+inline constexpr double kLog2E = 1.4426950408889634;
+inline constexpr double kLn2Hi = 0.6931471803691238, kLn2Lo = 1.9082149292705877e-10;
+inline constexpr double kExpMax = 709.782712893384, kExpMin = -745.1332191019412;
+// exp(r) for |r| <= ln 2 / 2: Taylor to degree 13 (the remainder is below 2^-60), as
+// 1 + r (1 + r p(r)) with p's coefficients here.
+inline constexpr double kExpTaylor[12] = {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0,
+                                          1.0 / 3628800.0,    1.0 / 362880.0,    1.0 / 40320.0,
+                                          1.0 / 5040.0,       1.0 / 720.0,       1.0 / 120.0,
+                                          1.0 / 24.0,         1.0 / 6.0,         0.5};
 inline double exp_reduced(double r) {
-  const double p = horner(
-      r, {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
-          1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5});
+  const double p = horner(r, kExpTaylor);
   return 1.0 + r * (1.0 + r * p);
 }
 
@@ -59,11 +70,13 @@ inline double cos_reduced(double r) {
   return 1.0 - (0.5 * z - z * z * p);
 }
 
-// atan(t) for |t| <= 1 / 16: Taylor to degree 17 (the remainder is below 2^-70 t).
+// atan(t) for |t| <= 1 / 16: Taylor to degree 17 (the remainder is below 2^-70 t), as
+// t + t z q(z), z = t^2, with q's coefficients here.
+inline constexpr double kAtanTaylor[8] = {1.0 / 17, -1.0 / 15, 1.0 / 13, -1.0 / 11,
+                                          1.0 / 9,  -1.0 / 7,  1.0 / 5,  -1.0 / 3};
 inline double atan_reduced(double t) {
   const double z = t * t;
-  const double q =
-      horner(z, {1.0 / 17, -1.0 / 15, 1.0 / 13, -1.0 / 11, 1.0 / 9, -1.0 / 7, 1.0 / 5, -1.0 / 3});
+  const double q = horner(z, kAtanTaylor);
   return t + t * z * q;
 }
 
@@ -98,13 +111,10 @@ inline double atan_unit(double t) {
 
 inline double exp(double x) {
   if (!(x == x)) return x;
-  if (x > 709.782712893384) return std::numeric_limits<double>::infinity();
-  if (x < -745.1332191019412) return 0.0;
-  // x = k ln 2 + r; ln 2 in two parts, the first with 32 significant bits, so k * its first
-  // part is exact.
-  constexpr double kLn2Hi = 0.6931471803691238, kLn2Lo = 1.9082149292705877e-10;
-  const double k = detail::round_to_integer(x * 1.4426950408889634);
-  const double r = (x - k * kLn2Hi) - k * kLn2Lo;
+  if (x > detail::kExpMax) return std::numeric_limits<double>::infinity();
+  if (x < detail::kExpMin) return 0.0;
+  const double k = detail::round_to_integer(x * detail::kLog2E);
+  const double r = (x - k * detail::kLn2Hi) - k * detail::kLn2Lo;
   // 2^k in two factors, each a normal number: exact unless the result is subnormal.
   const auto ki = static_cast<int64_t>(k);
   const int64_t half = ki / 2;
@@ -138,9 +148,8 @@ inline double log(double x) {
   for (int n = 11; n >= 1; --n) r = r * s + 2.0 / (2 * n + 1);
   r *= s;
   const double half_g2 = 0.5 * g * g;
-  constexpr double kLn2Hi = 0.6931471803691238, kLn2Lo = 1.9082149292705877e-10;
   const double ed = static_cast<double>(e);
-  return ed * kLn2Hi + (g - (half_g2 - (f * (half_g2 + r) + ed * kLn2Lo)));
+  return ed * detail::kLn2Hi + (g - (half_g2 - (f * (half_g2 + r) + ed * detail::kLn2Lo)));
 }
 
 // sin x and cos x together, as std::sin and std::cos would give them.

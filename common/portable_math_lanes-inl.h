@@ -45,15 +45,10 @@ HWY_INLINE hn::Vec<D> PowerOfTwoLanes(D d, hn::Vec<D> n) {
 template <class D>
 HWY_INLINE hn::Vec<D> ExpLanes(D d, hn::Vec<D> x) {
   using V = hn::Vec<D>;
-  constexpr double kShift = 0x1.8p52;  // detail::round_to_integer
-  constexpr double kLn2Hi = 0.6931471803691238, kLn2Lo = 1.9082149292705877e-10;
-  const V k = (x * hn::Set(d, 1.4426950408889634) + hn::Set(d, kShift)) - hn::Set(d, kShift);
-  const V r = (x - k * hn::Set(d, kLn2Hi)) - k * hn::Set(d, kLn2Lo);
-  // detail::exp_reduced
-  const V p = HornerLanes(
-      d, r,
-      {1.0 / 6227020800.0, 1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
-       1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5});
+  const V shift = hn::Set(d, detail::kRoundShift);  // detail::round_to_integer
+  const V k = (x * hn::Set(d, detail::kLog2E) + shift) - shift;
+  const V r = (x - k * hn::Set(d, detail::kLn2Hi)) - k * hn::Set(d, detail::kLn2Lo);
+  const V p = HornerLanes(d, r, detail::kExpTaylor);  // detail::exp_reduced
   const V one = hn::Set(d, 1.0);
   const V reduced = one + r * (one + r * p);
   // The lanes outside exp's range get their result below; clamping k keeps their bit
@@ -61,8 +56,8 @@ HWY_INLINE hn::Vec<D> ExpLanes(D d, hn::Vec<D> x) {
   const V kk = hn::Min(hn::Max(k, hn::Set(d, -2044.0)), hn::Set(d, 2044.0));
   const V half = hn::Trunc(kk * hn::Set(d, 0.5));
   V e = reduced * PowerOfTwoLanes(d, half) * PowerOfTwoLanes(d, kk - half);
-  e = hn::IfThenElse(hn::Lt(x, hn::Set(d, -745.1332191019412)), hn::Zero(d), e);
-  e = hn::IfThenElse(hn::Gt(x, hn::Set(d, 709.782712893384)),
+  e = hn::IfThenElse(hn::Lt(x, hn::Set(d, detail::kExpMin)), hn::Zero(d), e);
+  e = hn::IfThenElse(hn::Gt(x, hn::Set(d, detail::kExpMax)),
                      hn::Set(d, std::numeric_limits<double>::infinity()), e);
   return hn::IfThenElse(hn::IsNaN(x), x, e);
 }
@@ -76,8 +71,7 @@ HWY_INLINE hn::Vec<D> AtanUnitLanes(D d, hn::Vec<D> t) {
   const V c = kd * hn::Set(d, 0.125);
   const V u = (t - c) / (hn::Set(d, 1.0) + t * c);
   const V z = u * u;
-  const V q = HornerLanes(
-      d, z, {1.0 / 17, -1.0 / 15, 1.0 / 13, -1.0 / 11, 1.0 / 9, -1.0 / 7, 1.0 / 5, -1.0 / 3});
+  const V q = HornerLanes(d, z, detail::kAtanTaylor);
   const V reduced = u + u * z * q;                             // detail::atan_reduced
   const auto index = hn::ShiftLeft<1>(hn::ConvertTo(di, kd));  // {hi, lo} pairs
   const double* table = &detail::kAtanEighths[0].hi;
