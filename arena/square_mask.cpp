@@ -27,11 +27,6 @@ HWY_INLINE uint64_t Row(const double* xs, const double* ys, std::size_t padded, 
   return mask;
 }
 
-uint64_t SquareMask(const double* xs, const double* ys, std::size_t padded, double x, double y,
-                    double half_width) {
-  return Row(xs, ys, padded, x, y, half_width);
-}
-
 void SquareMasks(const double* xs, const double* ys, std::size_t count, std::size_t padded,
                  double half_width, uint64_t* masks) {
   for (std::size_t i = 0; i < count; ++i) masks[i] = Row(xs, ys, padded, xs[i], ys[i], half_width);
@@ -44,14 +39,7 @@ HWY_AFTER_NAMESPACE();
 #include "common/simd.hpp"
 
 namespace forage {
-HWY_EXPORT(SquareMask);
 HWY_EXPORT(SquareMasks);
-
-uint64_t square_mask(const double* xs, const double* ys, std::size_t padded, double x, double y,
-                     double half_width) {
-  apply_simd_environment();
-  return HWY_DYNAMIC_DISPATCH(SquareMask)(xs, ys, padded, x, y, half_width);
-}
 
 void square_masks(const double* xs, const double* ys, std::size_t count, std::size_t padded,
                   double half_width, uint64_t* masks) {

@@ -15,12 +15,9 @@ constexpr std::size_t square_mask_padded(std::size_t count) {
   return (count + kSquareMaskLanes - 1) / kSquareMaskLanes * kSquareMaskLanes;
 }
 
-// Bit j is set when |xs[j] - x| <= half_width and |ys[j] - y| <= half_width, for j below
-// `padded` (a multiple of kSquareMaskLanes, at most 64).
-uint64_t square_mask(const double* xs, const double* ys, std::size_t padded, double x, double y,
-                     double half_width);
-// square_mask around each of the first `count` points, into masks[0, count): all of a swarm's
-// pairs in one call.
+// masks[i] for each of the first `count` points: bit j is set when |xs[j] - xs[i]| <= half_width
+// and |ys[j] - ys[i]| <= half_width, for j below `padded` (a multiple of kSquareMaskLanes, at
+// most 64). All of a swarm's pairs in one call.
 void square_masks(const double* xs, const double* ys, std::size_t count, std::size_t padded,
                   double half_width, uint64_t* masks);
 

@@ -89,8 +89,10 @@ void check_square_masks() {
   for (std::size_t count = 1; count <= 64; ++count) {
     const std::size_t padded = square_mask_padded(count);
     std::vector<double> xs(padded, std::nan("")), ys(padded, std::nan(""));
+    // Point 0 is the centre the others are placed around.
     const double x = rng.uniform(-1, 1), y = rng.uniform(-1, 1);
-    for (std::size_t j = 0; j < count; ++j) {
+    xs[0] = x, ys[0] = y;
+    for (std::size_t j = 1; j < count; ++j) {
       switch (j % 4) {
         case 0:
           xs[j] = x + half, ys[j] = y - half;
@@ -102,12 +104,6 @@ void check_square_masks() {
           xs[j] = x + rng.uniform(-0.4, 0.4), ys[j] = y + rng.uniform(-0.4, 0.4);
       }
     }
-    uint64_t expected = 0;
-    for (std::size_t j = 0; j < count; ++j) {
-      const bool in = std::abs(xs[j] - x) <= half && std::abs(ys[j] - y) <= half;
-      expected |= uint64_t{in} << j;
-    }
-    EXPECT_EQ(square_mask(xs.data(), ys.data(), padded, x, y, half), expected) << count;
     // Every row of the pair test at once: row i is the square around point i.
     std::vector<uint64_t> rows(count);
     square_masks(xs.data(), ys.data(), count, padded, half, rows.data());
