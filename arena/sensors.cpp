@@ -239,11 +239,12 @@ FORAGE_MULTIVERSION void World::sense_proximity(int i, RobotObservation& o) cons
   const Vec2 f = pose.facing;
   double robot_gap[kProximityRays], wall_gap[kProximityRays];
   std::fill(std::begin(robot_gap), std::end(robot_gap), reach);
-  std::fill(std::begin(wall_gap), std::end(wall_gap), reach);
   const double seen = c.range_sight_m();
+  bool in_sight = false;  // a robot within sight
   for (const int j : near_.of(static_cast<std::size_t>(i))) {
     const Vec2 d = poses_[j].position - pose.position;
     if (d.norm2() >= seen * seen) continue;
+    in_sight = true;
     const Vec2 rel{d.x * f.x + d.y * f.y, f.x * d.y - f.y * d.x};  // ahead, to the left
     // Every ray at once, without branches, so that the loop vectorises: a ray that misses
     // offers `reach`, which changes nothing (every gap is at most reach).
@@ -256,41 +257,65 @@ FORAGE_MULTIVERSION void World::sense_proximity(int i, RobotObservation& o) cons
       robot_gap[k] = std::min(robot_gap[k], hit ? gap : reach);
     }
   }
-  bool any = std::any_of(std::begin(robot_gap), std::end(robot_gap),
-                         [reach](double g) { return g < reach; });
-  const double h = c.arena_half_m, far = h - r - reach;
-  const Vec2 p = pose.position;
-  if (std::abs(p.x) > far || std::abs(p.y) > far) {
-    for (int k = 0; k < kProximityRays; ++k) {
-      const Vec2 u = kRays.dir(k);
-      const Vec2 w{f.x * u.x - f.y * u.y, f.x * u.y + f.y * u.x};  // the ray in the world frame
-      double t = std::numeric_limits<double>::infinity();
-      if (w.x > 0) t = std::min(t, (h - p.x) / w.x);
-      if (w.x < 0) t = std::min(t, (-h - p.x) / w.x);
-      if (w.y > 0) t = std::min(t, (h - p.y) / w.y);
-      if (w.y < 0) t = std::min(t, (-h - p.y) / w.y);
-      if (t - r < wall_gap[k]) {
-        wall_gap[k] = std::max(0.0, t - r);
-        any = true;
-      }
-    }
+  int robot_rays = 0;  // rays meeting a robot within reach (counted: the loop vectorises)
+  if (in_sight) {
+    for (int k = 0; k < kProximityRays; ++k) robot_rays += robot_gap[k] < reach;
   }
+  const bool walls = sense_wall_rays(pose, wall_gap);
   o.proximity_resultant = o.proximity_robots = {0.0, 0.0};
-  if (!any) return;
+  if (robot_rays == 0 && !walls) return;
+  // The readings; the divisions vectorise. Without a wall in reach both sets are the robots'.
   double reading[kProximityRays], robot_reading[kProximityRays];  // 0 for nothing seen
-  for (int k = 0; k < kProximityRays; ++k) {  // the divisions vectorise apart from the sums
-    const double gap = std::min(robot_gap[k], wall_gap[k]);
-    reading[k] = gap < reach ? 1.0 - gap / reach : 0.0;
-    robot_reading[k] = robot_gap[k] < reach ? 1.0 - robot_gap[k] / reach : 0.0;
+  auto read = [reach](double gap) { return gap < reach ? 1.0 - gap / reach : 0.0; };
+  for (int k = 0; k < kProximityRays; ++k) robot_reading[k] = read(robot_gap[k]);
+  if (walls) {
+    for (int k = 0; k < kProximityRays; ++k) reading[k] = read(std::min(robot_gap[k], wall_gap[k]));
   }
-  Vec2 all{0.0, 0.0}, robots{0.0, 0.0};  // summed in registers, not through `o`
-  for (int k = 0; k < kProximityRays; ++k) {
-    const Vec2 u = kRays.dir(k);
-    if (reading[k] != 0.0) all = all + reading[k] * u;
-    if (robot_reading[k] != 0.0) robots = robots + robot_reading[k] * u;
-  }
+  // Summed in ray order over the rays that read anything, in registers rather than through `o`.
+  auto sum = [](const double* reading) {
+    Vec2 total{0.0, 0.0};
+    for (int k = 0; k < kProximityRays; ++k) {
+      if (reading[k] != 0.0) total = total + reading[k] * kRays.dir(k);
+    }
+    return total;
+  };
+  const Vec2 robots = sum(robot_reading);
+  const Vec2 all = walls ? sum(reading) : robots;
   o.proximity_resultant = all;
   o.proximity_robots = robots;
+}
+
+// The proximity rays' gaps to the walls (reach where a ray meets none within reach); returns
+// whether any ray meets one. Only the walls within reach of the body are crossed: a farther
+// wall's crossing is at least its distance along the normal (up to a rounding of the ray's
+// direction, far inside the 1e-9 m margin), so it can neither be a ray's nearest crossing
+// within reach nor change one. The crossings computed are the same divisions as over every
+// wall, so the gaps are the same bits.
+bool World::sense_wall_rays(const RobotPose& pose, double (&wall_gap)[kProximityRays]) const {
+  const WorldConfig& c = *config_;
+  const double r = c.robot_radius_m, reach = c.range_reach_m, h = c.arena_half_m;
+  const Vec2 p = pose.position, f = pose.facing;
+  std::fill(std::begin(wall_gap), std::end(wall_gap), reach);
+  const double far = h - r - reach;  // most robots are farther than this from every wall
+  if (!(std::abs(p.x) > far || std::abs(p.y) > far)) return false;
+  const double beyond = reach + r + 1e-9;  // a wall farther than this is out of every ray's reach
+  const bool east = h - p.x < beyond, west = h + p.x < beyond;
+  const bool north = h - p.y < beyond, south = h + p.y < beyond;
+  bool any = false;
+  for (int k = 0; k < kProximityRays; ++k) {
+    const Vec2 u = kRays.dir(k);
+    const Vec2 w{f.x * u.x - f.y * u.y, f.x * u.y + f.y * u.x};  // the ray in the world frame
+    double t = std::numeric_limits<double>::infinity();
+    if (east && w.x > 0) t = std::min(t, (h - p.x) / w.x);
+    if (west && w.x < 0) t = std::min(t, (-h - p.x) / w.x);
+    if (north && w.y > 0) t = std::min(t, (h - p.y) / w.y);
+    if (south && w.y < 0) t = std::min(t, (-h - p.y) / w.y);
+    if (t - r < reach) {
+      wall_gap[k] = std::max(0.0, t - r);
+      any = true;
+    }
+  }
+  return any;
 }
 
 }  // namespace forage

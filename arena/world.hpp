@@ -137,6 +137,7 @@ class World {
   void sense_range(int robot, RobotObservation& o) const;
 
   void sense_proximity(int robot, RobotObservation& o) const;
+  bool sense_wall_rays(const RobotPose& pose, double (&wall_gap)[kProximityRays]) const;
 
   static constexpr double kSeedFreeMargin = 0.15;  // how far a robot may move in its zone
 

@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <vector>
+
+#include "common/rng.hpp"
 
 #include "arena/world.hpp"
 #include "tests/test_helpers.hpp"
@@ -70,6 +75,113 @@ TEST(Sensors, RangeDetectorsSeeWallsAlongTheNearestRay) {
   EXPECT_NEAR(o.inputs[kInRangeFront], 1.0 - (0.1 / std::cos(kPi / 4) - 0.085) / 0.1, 1e-6);
   EXPECT_NEAR(o.inputs[kInRangeLeft], 0.0, 1e-6);
   EXPECT_NEAR(o.obstacle_bearing_rad(), -kPi / 2, 1e-9);
+}
+
+RobotObservation sense_rays(World& w, int i) {
+  std::vector<RobotObservation> obs(w.robot_count());
+  StepContext context(w);
+  w.observe(kSenseProximity, obs, context);
+  return obs[i];
+}
+
+TEST(Sensors, ProximityRaysSeeRobotsAndWalls) {
+  const WorldConfig c;
+  // B 0.2 m straight ahead: ray 0 meets it 0.03 m from the body, reading 0.7. The rays at
+  // +/-15 degrees meet it too, a little farther, so the sum points straight ahead.
+  auto w = scripted_world(c, {}, {RobotPose::at({0, 0}, 0), RobotPose::at({0.2, 0}, 1)});
+  auto o = sense_rays(*w, 0);
+  EXPECT_GT(o.proximity_robots.x, 0.7);
+  EXPECT_NEAR(o.proximity_robots.y, 0.0, 1e-12);
+  EXPECT_EQ(o.proximity_resultant.x, o.proximity_robots.x);
+  EXPECT_EQ(o.proximity_resultant.y, o.proximity_robots.y);
+  // Alone, facing north 0.1 m from the east wall: the wall is to the right, in the resultant
+  // only; ray 18 (straight right) reads 1 - 0.015 / 0.1.
+  auto side = scripted_world(c, {}, {RobotPose::at({4.9, 0}, kPi / 2)});
+  o = sense_rays(*side, 0);
+  EXPECT_EQ(o.proximity_robots.x, 0.0);
+  EXPECT_EQ(o.proximity_robots.y, 0.0);
+  EXPECT_LT(o.proximity_resultant.y, -0.85);
+  EXPECT_NEAR(o.proximity_resultant.x, 0.0, 1e-12);
+  // Nothing within reach: both sums are zero.
+  auto alone = scripted_world(c, {}, {RobotPose::at({1, 1}, 0.3), RobotPose::at({1.4, 1}, 0)});
+  o = sense_rays(*alone, 0);
+  EXPECT_EQ(o.proximity_resultant.x, 0.0);
+  EXPECT_EQ(o.proximity_robots.y, 0.0);
+}
+
+// The rays as plainly as the SPEC puts them: every ray against every robot in sight and every
+// wall. The sensor skips what cannot be seen (walls out of reach, rays with nothing on them);
+// skipping must not change a bit.
+struct PlainRays {
+  Vec2 resultant, robots;
+};
+PlainRays plain_rays(const WorldConfig& c, const std::vector<RobotPose>& poses, int i) {
+  const double r = c.robot_radius_m, reach = c.range_reach_m, h = c.arena_half_m;
+  const RobotPose& me = poses[i];
+  const Vec2 f = me.facing, p = me.position;
+  PlainRays out{{0.0, 0.0}, {0.0, 0.0}};
+  for (int k = 0; k < kProximityRays; ++k) {
+    const Vec2 u = unit(2 * kPi * k / kProximityRays);
+    double robot = reach;
+    for (int j = 0; j < static_cast<int>(poses.size()); ++j) {
+      const Vec2 d = poses[j].position - p;
+      if (j == i || d.norm2() >= c.range_sight_m() * c.range_sight_m()) continue;
+      const Vec2 rel{d.x * f.x + d.y * f.y, f.x * d.y - f.y * d.x};
+      const double along = u.x * rel.x + u.y * rel.y, across = u.x * rel.y - u.y * rel.x;
+      if (along > 0 && std::abs(across) < r) {
+        const double chord = std::sqrt(std::max(0.0, r * r - across * across));
+        robot = std::min(robot, std::max(0.0, along - chord - r));
+      }
+    }
+    const Vec2 w{f.x * u.x - f.y * u.y, f.x * u.y + f.y * u.x};
+    double t = std::numeric_limits<double>::infinity();
+    if (w.x > 0) t = std::min(t, (h - p.x) / w.x);
+    if (w.x < 0) t = std::min(t, (-h - p.x) / w.x);
+    if (w.y > 0) t = std::min(t, (h - p.y) / w.y);
+    if (w.y < 0) t = std::min(t, (-h - p.y) / w.y);
+    const double wall = t - r < reach ? std::max(0.0, t - r) : reach;
+    const double gap = std::min(robot, wall);
+    if (gap < reach) out.resultant = out.resultant + (1.0 - gap / reach) * u;
+    if (robot < reach) out.robots = out.robots + (1.0 - robot / reach) * u;
+  }
+  return out;
+}
+
+TEST(Sensors, ProximityRaysAreThePlainRaysBitForBit) {
+  const WorldConfig c;
+  Rng rng(20261222);
+  const double edge = c.arena_half_m - c.robot_radius_m;
+  int walls_seen = 0, robots_seen = 0;
+  for (int layout = 0; layout < 400; ++layout) {
+    // Five robots crowded within 0.5 m of a random point, a third of the time in a corner and
+    // a third against a wall, so that rays meet robots, walls and both.
+    const int kind = layout % 3;
+    Vec2 centre{rng.uniform(-4.5, 4.5), rng.uniform(-4.5, 4.5)};
+    if (kind > 0) centre.x = edge - 0.2;
+    if (kind > 1) centre.y = -(edge - 0.2);
+    std::vector<RobotPose> poses;
+    while (poses.size() < 5) {
+      const Vec2 q{std::clamp(centre.x + rng.uniform(-0.3, 0.3), -edge, edge),
+                   std::clamp(centre.y + rng.uniform(-0.3, 0.3), -edge, edge)};
+      const bool apart = std::all_of(poses.begin(), poses.end(), [&](const RobotPose& o) {
+        return distance2(o.position, q) >= 4 * c.robot_radius_m * c.robot_radius_m;
+      });
+      if (apart) poses.push_back(RobotPose::at(q, rng.uniform(-kPi, kPi)));
+    }
+    auto w = scripted_world(c, {}, poses);
+    for (int i = 0; i < 5; ++i) {
+      const RobotObservation o = sense_rays(*w, i);
+      const PlainRays want = plain_rays(c, poses, i);
+      EXPECT_EQ(o.proximity_resultant.x, want.resultant.x) << layout << " " << i;
+      EXPECT_EQ(o.proximity_resultant.y, want.resultant.y) << layout << " " << i;
+      EXPECT_EQ(o.proximity_robots.x, want.robots.x) << layout << " " << i;
+      EXPECT_EQ(o.proximity_robots.y, want.robots.y) << layout << " " << i;
+      walls_seen += want.resultant.x != want.robots.x || want.resultant.y != want.robots.y;
+      robots_seen += want.robots.x != 0.0 || want.robots.y != 0.0;
+    }
+  }
+  EXPECT_GT(walls_seen, 200);  // the layouts exercise both kinds of obstacle
+  EXPECT_GT(robots_seen, 500);
 }
 
 TEST(Sensors, CompassBiasAndBinaryInputs) {
