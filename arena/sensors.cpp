@@ -286,36 +286,46 @@ FORAGE_MULTIVERSION void World::sense_proximity(int i, RobotObservation& o) cons
 }
 
 // The proximity rays' gaps to the walls (reach where a ray meets none within reach); returns
-// whether any ray meets one. Only the walls within reach of the body are crossed: a farther
-// wall's crossing is at least its distance along the normal (up to a rounding of the ray's
-// direction, far inside the 1e-9 m margin), so it can neither be a ray's nearest crossing
-// within reach nor change one. The crossings computed are the same divisions as over every
-// wall, so the gaps are the same bits.
-bool World::sense_wall_rays(const RobotPose& pose, double (&wall_gap)[kProximityRays]) const {
+// whether any ray meets one (without, `wall_gap` may be left unset). Only the walls within reach of
+// the body are crossed: a farther wall's crossing is at least its distance along the normal (up to
+// a rounding of the ray's direction, far inside the 1e-9 m margin), so it can neither be a ray's
+// nearest crossing within reach nor change one. The crossings computed are the same divisions as
+// over every wall, so the gaps are the same bits.
+FORAGE_MULTIVERSION bool World::sense_wall_rays(const RobotPose& pose,
+                                                double (&wall_gap)[kProximityRays]) const {
   const WorldConfig& c = *config_;
   const double r = c.robot_radius_m, reach = c.range_reach_m, h = c.arena_half_m;
   const Vec2 p = pose.position, f = pose.facing;
-  std::fill(std::begin(wall_gap), std::end(wall_gap), reach);
   const double far = h - r - reach;  // most robots are farther than this from every wall
   if (!(std::abs(p.x) > far || std::abs(p.y) > far)) return false;
-  const double beyond = reach + r + 1e-9;  // a wall farther than this is out of every ray's reach
-  const bool east = h - p.x < beyond, west = h + p.x < beyond;
-  const bool north = h - p.y < beyond, south = h + p.y < beyond;
-  bool any = false;
+  // The rays in the world frame, and each ray's nearest crossing of a wall within reach: one
+  // loop over the rays per such wall, without branches, so that the divisions vectorise (a
+  // ray pointing away from the wall takes the select's other side).
+  double wx[kProximityRays], wy[kProximityRays], t[kProximityRays];
   for (int k = 0; k < kProximityRays; ++k) {
-    const Vec2 u = kRays.dir(k);
-    const Vec2 w{f.x * u.x - f.y * u.y, f.x * u.y + f.y * u.x};  // the ray in the world frame
-    double t = std::numeric_limits<double>::infinity();
-    if (east && w.x > 0) t = std::min(t, (h - p.x) / w.x);
-    if (west && w.x < 0) t = std::min(t, (-h - p.x) / w.x);
-    if (north && w.y > 0) t = std::min(t, (h - p.y) / w.y);
-    if (south && w.y < 0) t = std::min(t, (-h - p.y) / w.y);
-    if (t - r < reach) {
-      wall_gap[k] = std::max(0.0, t - r);
-      any = true;
-    }
+    wx[k] = f.x * kRays.x[k] - f.y * kRays.y[k];
+    wy[k] = f.x * kRays.y[k] + f.y * kRays.x[k];
+    t[k] = std::numeric_limits<double>::infinity();
   }
-  return any;
+  const double beyond = reach + r + 1e-9;  // a wall farther than this is out of every ray's reach
+  auto cross = [&t](const double(&w)[kProximityRays], double offset, bool positive) {
+    for (int k = 0; k < kProximityRays; ++k) {
+      const double crossing = offset / w[k];
+      const bool toward = positive ? w[k] > 0 : w[k] < 0;
+      t[k] = std::min(t[k], toward ? crossing : std::numeric_limits<double>::infinity());
+    }
+  };
+  if (h - p.x < beyond) cross(wx, h - p.x, true);    // east
+  if (h + p.x < beyond) cross(wx, -h - p.x, false);  // west
+  if (h - p.y < beyond) cross(wy, h - p.y, true);    // north
+  if (h + p.y < beyond) cross(wy, -h - p.y, false);  // south
+  int seen = 0;
+  for (int k = 0; k < kProximityRays; ++k) {
+    const double gap = t[k] - r;
+    seen += gap < reach;
+    wall_gap[k] = gap < reach ? std::max(0.0, gap) : reach;
+  }
+  return seen > 0;
 }
 
 }  // namespace forage
