@@ -14,14 +14,14 @@ namespace forage {
 // Sensor groups, as bit flags.
 enum SensorGroup : unsigned {
   kSenseLight = 1u << 0,      // inputs 1-4
-  kSenseRange = 1u << 1,      // inputs 5-8, and the nearest obstacle
+  kSenseRange = 1u << 1,      // inputs 5-8
   kSenseCompass = 1u << 2,    // inputs 9-12
   kSenseHolding = 1u << 3,    // input 13
   kSenseSeedHere = 1u << 4,   // input 14
   kSensePheromone = 1u << 5,  // input 15
   kSenseAll = (1u << 6) - 1,  // the six NeatFA input groups
-  // The nearest obstacle alone (obstacle_gap_m, obstacle_direction), without the four sector
-  // readings: all that obstacle avoidance needs. kSenseRange includes it.
+  // The nearest obstacle (obstacle_gap_m, obstacle_direction), by the range detectors: all that
+  // obstacle avoidance needs. Asked for on its own, since the sector readings do not need it.
   kSenseObstacle = 1u << 6,
   // The originals' 24 proximity rays, 15 degrees apart, each reading 1 - gap / range reach
   // along the ray (SPEC 3): their resultant (proximity_resultant) for obstacle avoidance.
@@ -60,7 +60,7 @@ struct RobotObservation {
   bool holding = false;
   bool picked_up = false;  // a seed was picked up during the previous tick
   bool delivered = false;  // a seed was delivered during the previous tick
-  // The nearest robot or wall within range reach (kSenseRange or kSenseObstacle): gap from this
+  // The nearest robot or wall within range reach (kSenseObstacle): gap from this
   // robot's body to the obstacle's surface, and its direction in the robot's frame (x ahead, y to
   // the left; not normalised), from which the bearing follows (left positive).
   double obstacle_gap_m = std::numeric_limits<double>::infinity();

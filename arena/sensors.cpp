@@ -34,6 +34,17 @@ float pm1(bool b) {
   return b ? 1.0f : -1.0f;
 }
 
+// Whether a wall `dist` from the centre along its normal, seen along a ray `phi` off the normal
+// (0 < phi < pi / 2), lies beyond the reach of a range sector: dist / cos phi - r >= reach.
+// Shown without the cosine, from cos phi <= 1 - phi^2 / 2 + phi^4 / 24 (for every phi); the
+// margins of 1e-9 are far beyond the roundings of pmath::cos and of the division, so a wall
+// this rejects would have read nothing.
+bool wall_beyond_reach(double dist, double phi, double r, double reach) {
+  const double z = phi * phi;
+  const double cos_bound = 1.0 - 0.5 * z + z * z / 24.0;
+  return dist >= (cos_bound + 1e-9) * (r + reach + 1e-9);
+}
+
 }  // namespace
 
 void World::stage_light(LightLanes& light, std::size_t first) const {
@@ -103,12 +114,14 @@ FORAGE_MULTIVERSION void World::observe_staged(unsigned sensors, std::span<Robot
     if (sensors & kSenseLight) {
       for (int e = 0; e < 4; ++e) o.inputs[kInLightFront + e] = light.reading(e, first + i);
     }
-    if (sensors & (kSenseRange | kSenseObstacle)) {
-      if (sensors & kSenseRange) {
-        sense_range<true>(static_cast<int>(i), o);
+    if (sensors & kSenseRange) {
+      if (sensors & kSenseObstacle) {
+        sense_range<true, true>(static_cast<int>(i), o);
       } else {
-        sense_range<false>(static_cast<int>(i), o);
+        sense_range<true, false>(static_cast<int>(i), o);
       }
+    } else if (sensors & kSenseObstacle) {
+      sense_range<false, true>(static_cast<int>(i), o);
     }
     if (c.errors.sensor_noise > 0) add_sensor_noise(sensors, static_cast<int>(i), o);
     if (sensors & kSenseProximity) sense_proximity(static_cast<int>(i), o);
@@ -147,16 +160,16 @@ void World::add_sensor_noise(unsigned sensors, int robot, RobotObservation& o) c
 // Range detectors: four 90-degree sectors seeing robots and walls up to range_reach_m beyond
 // the body; reading 1 - gap / reach. A robot is seen in the sector holding the bearing of its
 // centre, at the gap between the two bodies. A wall is seen along the sector's ray closest to
-// the wall's normal, at the gap along that ray. The nearest obstacle is also reported; without
-// `sectors`, only it is (the readings then stay 0).
-template <bool sectors>
+// the wall's normal, at the gap along that ray. With `sectors` the four readings are set, with
+// `nearest` the nearest obstacle (obstacle_gap_m, obstacle_direction).
+template <bool sectors, bool nearest>
 void World::sense_range(int i, RobotObservation& o) const {
   const WorldConfig& c = *config_;
   const double r = c.robot_radius_m;
   const double reach = c.range_reach_m;
   const RobotPose& pose = poses_[i];
   double gap[4] = {reach, reach, reach, reach};
-  o.obstacle_gap_m = std::numeric_limits<double>::infinity();
+  if (nearest) o.obstacle_gap_m = std::numeric_limits<double>::infinity();
   // Robots: classify by the bearing of their centre without trigonometry, in the robot's frame
   // (ahead, to the left); the nearest one's bearing is computed once at the end. The gap is
   // non-decreasing in the squared distance, so a robot farther than the nearest one so far (in
@@ -182,7 +195,7 @@ void World::sense_range(int i, RobotObservation& o) const {
         gap[s] = std::min(gap[s], gap_at(d2));
       }
     }
-    if (d2 <= nearest_d2) {
+    if (nearest && d2 <= nearest_d2) {
       nearest_d2 = d2;
       const double g = gap_at(d2);
       if (g < nearest_robot_gap) {
@@ -191,7 +204,7 @@ void World::sense_range(int i, RobotObservation& o) const {
       }
     }
   }
-  if (nearest_robot_gap < reach) {
+  if (nearest && nearest_robot_gap < reach) {
     o.obstacle_gap_m = nearest_robot_gap;
     o.obstacle_direction = nearest_robot_rel;
   }
@@ -205,7 +218,7 @@ void World::sense_range(int i, RobotObservation& o) const {
     const double dist = wall_dist[w];
     if (dist - r >= reach) continue;
     const double normal_rel = wrap_angle(w * 0.5 * kPi - pose.heading_rad);
-    if (dist - r < o.obstacle_gap_m) {
+    if (nearest && dist - r < o.obstacle_gap_m) {
       o.obstacle_gap_m = std::max(0.0, dist - r);
       o.obstacle_direction = unit(normal_rel);
     }
@@ -213,7 +226,7 @@ void World::sense_range(int i, RobotObservation& o) const {
       // Angle between the wall normal and the nearest ray of sector s.
       const double off = std::abs(wrap_angle(normal_rel - kEyeOffsets[s]));
       const double phi = std::max(0.0, off - 0.25 * kPi);
-      if (phi >= 0.5 * kPi) continue;
+      if (phi >= 0.5 * kPi || (phi != 0.0 && wall_beyond_reach(dist, phi, r, reach))) continue;
       // The wall's normal within the sector (phi = 0, cos 1 exactly) needs no cosine or division.
       const double along = phi == 0.0 ? dist : dist / pmath::cos(phi);
       const double g = std::max(0.0, along - r);

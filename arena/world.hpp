@@ -131,9 +131,9 @@ class World {
   }
   bool found_seed_free_zone(int robot, StepContext& context) const;
   void index_robots();
-  // With `sectors` the four range readings too; without, only the nearest obstacle (compiled
-  // separately, so the obstacle-only sensing carries none of the sector work).
-  template <bool sectors>
+  // With `sectors` the four range readings, with `nearest` the nearest obstacle; each
+  // combination compiled on its own, so that neither carries the other's work.
+  template <bool sectors, bool nearest>
   void sense_range(int robot, RobotObservation& o) const;
 
   void sense_proximity(int robot, RobotObservation& o) const;

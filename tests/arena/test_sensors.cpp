@@ -1,12 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "common/rng.hpp"
 
+#include "arena/light_eyes.hpp"
 #include "arena/world.hpp"
 #include "tests/test_helpers.hpp"
 
@@ -18,7 +20,7 @@ using testing::scripted_world;
 RobotObservation observe_robot(World& w, int i) {
   std::vector<RobotObservation> obs(w.robot_count());
   StepContext context(w);
-  w.observe(kSenseAll, obs, context);
+  w.observe(kSenseAll | kSenseObstacle, obs, context);
   return obs[i];
 }
 
@@ -182,6 +184,52 @@ TEST(Sensors, ProximityRaysAreThePlainRaysBitForBit) {
   }
   EXPECT_GT(walls_seen, 200);  // the layouts exercise both kinds of obstacle
   EXPECT_GT(robots_seen, 500);
+}
+
+// The range sectors' view of the walls as plainly as the SPEC puts it: every wall within
+// reach along every sector's nearest ray, with its cosine. The sensor skips the cosines of
+// rays that cannot reach the wall; that must not change a bit.
+std::array<float, 4> plain_wall_sectors(const WorldConfig& c, const RobotPose& pose) {
+  const double r = c.robot_radius_m, reach = c.range_reach_m, h = c.arena_half_m;
+  const double dist[4] = {h - pose.position.x, h - pose.position.y, h + pose.position.x,
+                          h + pose.position.y};
+  std::array<float, 4> out{};
+  for (int s = 0; s < 4; ++s) {
+    double gap = reach;
+    for (int w = 0; w < 4; ++w) {
+      if (dist[w] - r >= reach) continue;
+      const double normal_rel = wrap_angle(w * 0.5 * kPi - pose.heading_rad);
+      const double phi =
+          std::max(0.0, std::abs(wrap_angle(normal_rel - kEyeOffsets[s])) - 0.25 * kPi);
+      if (phi >= 0.5 * kPi) continue;
+      gap = std::min(gap, std::max(0.0, dist[w] / pmath::cos(phi) - r));
+    }
+    out[s] = static_cast<float>(gap < reach ? 1.0 - gap / reach : 0.0);
+  }
+  return out;
+}
+
+TEST(Sensors, RangeSectorsSeeWallsAsThePlainRaysBitForBit) {
+  const WorldConfig c;
+  Rng rng(122);
+  const double edge = c.arena_half_m - c.robot_radius_m;
+  int seen = 0;
+  for (int n = 0; n < 4000; ++n) {
+    // Within 0.2 m of the east wall, a third of the time in the north-east corner.
+    const double x = edge - rng.uniform(0.0, 0.2);
+    const double y = n % 3 == 0 ? edge - rng.uniform(0.0, 0.2) : rng.uniform(-4.0, 4.0);
+    const RobotPose pose = RobotPose::at({x, y}, rng.uniform(-kPi, kPi));
+    auto w = scripted_world(c, {}, {pose});
+    std::vector<RobotObservation> obs(1);
+    StepContext context(*w);
+    w->observe(kSenseRange, obs, context);
+    const std::array<float, 4> want = plain_wall_sectors(c, pose);
+    for (int s = 0; s < 4; ++s) {
+      EXPECT_EQ(obs[0].inputs[kInRangeFront + s], want[s]) << n << " " << s;
+      seen += want[s] > 0.0f;
+    }
+  }
+  EXPECT_GT(seen, 4000);  // most robots see a wall in one sector or more
 }
 
 TEST(Sensors, CompassBiasAndBinaryInputs) {

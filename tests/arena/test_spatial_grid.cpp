@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "arena/pheromones.hpp"
@@ -151,7 +152,7 @@ TEST(Pheromones, HintChangesNoAnswer) {
   EXPECT_LT(found, 9000);  // and leaves it
 }
 
-TEST(Sensors, ObstacleAloneMatchesTheRangeGroupsObstacle) {
+TEST(Sensors, ObstacleAndSectorsAreTheSameAloneOrTogether) {
   const WorldConfig c;
   Rng rng(9);
   std::vector<RobotPose> poses;
@@ -161,15 +162,20 @@ TEST(Sensors, ObstacleAloneMatchesTheRangeGroupsObstacle) {
     poses.push_back(RobotPose::at({x, rng.uniform(-0.8, 0.8)}, rng.uniform(-kPi, kPi)));
   }
   auto w = testing::scripted_world(c, {}, poses);
-  std::vector<RobotObservation> full(poses.size()), alone(poses.size());
+  std::vector<RobotObservation> full(poses.size()), alone(poses.size()), sectors(poses.size());
   StepContext context(*w);
-  w->observe(kSenseRange, full, context);
+  w->observe(kSenseRange | kSenseObstacle, full, context);
   w->observe(kSenseObstacle, alone, context);
+  w->observe(kSenseRange, sectors, context);
   int seen = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     EXPECT_EQ(alone[i].obstacle_gap_m, full[i].obstacle_gap_m) << i;
     EXPECT_EQ(alone[i].obstacle_direction, full[i].obstacle_direction) << i;
-    for (int s = 0; s < 4; ++s) EXPECT_EQ(alone[i].inputs[kInRangeFront + s], 0.0f);
+    EXPECT_EQ(sectors[i].obstacle_gap_m, std::numeric_limits<double>::infinity()) << i;
+    for (int s = 0; s < 4; ++s) {
+      EXPECT_EQ(alone[i].inputs[kInRangeFront + s], 0.0f);
+      EXPECT_EQ(sectors[i].inputs[kInRangeFront + s], full[i].inputs[kInRangeFront + s]);
+    }
     seen += std::isfinite(full[i].obstacle_gap_m);
   }
   EXPECT_GT(seen, 10);
