@@ -1,10 +1,13 @@
 #include "algorithms/neatfa/neat/network.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 #include <stdexcept>
 
 #include "algorithms/neatfa/neat/network_kernel.hpp"
 #include "common/error.hpp"
+#include "common/multiversion.hpp"
 
 namespace forage::neat {
 namespace {
@@ -14,6 +17,16 @@ constexpr float kValueLimit = 1e6f;
 
 float clamp_weight(double w) {
   return static_cast<float>(std::clamp(w, double(-kValueLimit), double(kValueLimit)));
+}
+
+// Every input within the limit and NaN as 0, in place: a plain loop, compiled for each x86-64
+// level so that it runs at the CPU's full vector width (Eigen's own vectors are fixed when it
+// is compiled, SSE2 here).
+FORAGE_MULTIVERSION void clamp_inputs(float* v, std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const float x = v[k];
+    v[k] = x == x ? std::min(std::max(x, -kValueLimit), kValueLimit) : 0.0f;
+  }
 }
 
 }  // namespace
@@ -110,17 +123,16 @@ void Network::step(NetworkState& s) const {
     throw std::invalid_argument("Network::step: the state was made for another network");
   }
   const int stride = s.stride_;
-  for (int i = 0; i < inputs_; ++i) {
-    auto col = s.values_.col(i);
-    col = (col == col).select(col.max(-kValueLimit).min(kValueLimit), 0.0f);  // NaN -> 0
-  }
+  // The input columns are one contiguous run (column-major).
+  clamp_inputs(s.values_.data(), static_cast<std::size_t>(stride) * inputs_);
   const bool recurrent = mode_ == NetworkMode::kRecurrent;
   run_network_kernel({begin_.data(), source_.data(), weight_.data(), column_.data(),
                       static_cast<int>(column_.size()), stride, recurrent, activation_,
                       s.values_.data(), recurrent ? s.next_.data() : s.values_.data()});
   // Recurrent mode computes nodes in column order, so the new values are one contiguous run.
   if (recurrent) {
-    s.values_.middleCols(first_output(), static_cast<int>(column_.size())) = s.next_;
+    std::memcpy(s.values_.col(first_output()).data(), s.next_.data(),
+                sizeof(float) * static_cast<std::size_t>(s.next_.size()));
   }
 }
 
