@@ -45,6 +45,17 @@ bool wall_beyond_reach(double dist, double phi, double r, double reach) {
   return dist >= (cos_bound + 1e-9) * (r + reach + 1e-9);
 }
 
+// A range detector's or proximity ray's reading of the nearest thing at `gap` from the body.
+double reading_at(double gap, double reach) {
+  return gap < reach ? 1.0 - gap / reach : 0.0;
+}
+
+// Whether a robot at p may see a wall (range reach beyond its body); most robots cannot.
+bool near_a_wall(const WorldConfig& c, Vec2 p) {
+  const double far = c.arena_half_m - c.robot_radius_m - c.range_reach_m;
+  return std::abs(p.x) > far || std::abs(p.y) > far;
+}
+
 }  // namespace
 
 void World::stage_light(LightLanes& light, std::size_t first) const {
@@ -212,8 +223,7 @@ void World::sense_range(int i, RobotObservation& o) const {
   const double h = c.arena_half_m;
   const double wall_dist[4] = {h - pose.position.x, h - pose.position.y, h + pose.position.x,
                                h + pose.position.y};
-  const double far = h - r - reach;  // most robots see no wall at all
-  const bool near_wall = std::abs(pose.position.x) > far || std::abs(pose.position.y) > far;
+  const bool near_wall = near_a_wall(c, pose.position);
   for (int w = 0; near_wall && w < 4; ++w) {
     const double dist = wall_dist[w];
     if (dist - r >= reach) continue;
@@ -234,7 +244,7 @@ void World::sense_range(int i, RobotObservation& o) const {
     }
   }
   for (int s = 0; sectors && s < 4; ++s) {
-    o.inputs[kInRangeFront + s] = static_cast<float>(gap[s] < reach ? 1.0 - gap[s] / reach : 0.0);
+    o.inputs[kInRangeFront + s] = static_cast<float>(reading_at(gap[s], reach));
   }
 }
 
@@ -279,10 +289,11 @@ FORAGE_MULTIVERSION void World::sense_proximity(int i, RobotObservation& o) cons
   if (robot_rays == 0 && !walls) return;
   // The readings; the divisions vectorise. Without a wall in reach both sets are the robots'.
   double reading[kProximityRays], robot_reading[kProximityRays];  // 0 for nothing seen
-  auto read = [reach](double gap) { return gap < reach ? 1.0 - gap / reach : 0.0; };
-  for (int k = 0; k < kProximityRays; ++k) robot_reading[k] = read(robot_gap[k]);
+  for (int k = 0; k < kProximityRays; ++k) robot_reading[k] = reading_at(robot_gap[k], reach);
   if (walls) {
-    for (int k = 0; k < kProximityRays; ++k) reading[k] = read(std::min(robot_gap[k], wall_gap[k]));
+    for (int k = 0; k < kProximityRays; ++k) {
+      reading[k] = reading_at(std::min(robot_gap[k], wall_gap[k]), reach);
+    }
   }
   // Summed in ray order over the rays that read anything, in registers rather than through `o`.
   auto sum = [](const double* reading) {
@@ -309,8 +320,7 @@ FORAGE_MULTIVERSION bool World::sense_wall_rays(const RobotPose& pose,
   const WorldConfig& c = *config_;
   const double r = c.robot_radius_m, reach = c.range_reach_m, h = c.arena_half_m;
   const Vec2 p = pose.position, f = pose.facing;
-  const double far = h - r - reach;  // most robots are farther than this from every wall
-  if (!(std::abs(p.x) > far || std::abs(p.y) > far)) return false;
+  if (!near_a_wall(c, p)) return false;
   // The rays in the world frame, and each ray's nearest crossing of a wall within reach: one
   // loop over the rays per such wall, without branches, so that the divisions vectorise (a
   // ray pointing away from the wall takes the select's other side).

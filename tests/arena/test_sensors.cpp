@@ -17,10 +17,10 @@ namespace {
 
 using testing::scripted_world;
 
-RobotObservation observe_robot(World& w, int i) {
+RobotObservation observe_robot(World& w, int i, unsigned sensors = kSenseAll | kSenseObstacle) {
   std::vector<RobotObservation> obs(w.robot_count());
   StepContext context(w);
-  w.observe(kSenseAll | kSenseObstacle, obs, context);
+  w.observe(sensors, obs, context);
   return obs[i];
 }
 
@@ -79,19 +79,12 @@ TEST(Sensors, RangeDetectorsSeeWallsAlongTheNearestRay) {
   EXPECT_NEAR(o.obstacle_bearing_rad(), -kPi / 2, 1e-9);
 }
 
-RobotObservation sense_rays(World& w, int i) {
-  std::vector<RobotObservation> obs(w.robot_count());
-  StepContext context(w);
-  w.observe(kSenseProximity, obs, context);
-  return obs[i];
-}
-
 TEST(Sensors, ProximityRaysSeeRobotsAndWalls) {
   const WorldConfig c;
   // B 0.2 m straight ahead: ray 0 meets it 0.03 m from the body, reading 0.7. The rays at
   // +/-15 degrees meet it too, a little farther, so the sum points straight ahead.
   auto w = scripted_world(c, {}, {RobotPose::at({0, 0}, 0), RobotPose::at({0.2, 0}, 1)});
-  auto o = sense_rays(*w, 0);
+  auto o = observe_robot(*w, 0, kSenseProximity);
   EXPECT_GT(o.proximity_robots.x, 0.7);
   EXPECT_NEAR(o.proximity_robots.y, 0.0, 1e-12);
   EXPECT_EQ(o.proximity_resultant.x, o.proximity_robots.x);
@@ -99,14 +92,14 @@ TEST(Sensors, ProximityRaysSeeRobotsAndWalls) {
   // Alone, facing north 0.1 m from the east wall: the wall is to the right, in the resultant
   // only; ray 18 (straight right) reads 1 - 0.015 / 0.1.
   auto side = scripted_world(c, {}, {RobotPose::at({4.9, 0}, kPi / 2)});
-  o = sense_rays(*side, 0);
+  o = observe_robot(*side, 0, kSenseProximity);
   EXPECT_EQ(o.proximity_robots.x, 0.0);
   EXPECT_EQ(o.proximity_robots.y, 0.0);
   EXPECT_LT(o.proximity_resultant.y, -0.85);
   EXPECT_NEAR(o.proximity_resultant.x, 0.0, 1e-12);
   // Nothing within reach: both sums are zero.
   auto alone = scripted_world(c, {}, {RobotPose::at({1, 1}, 0.3), RobotPose::at({1.4, 1}, 0)});
-  o = sense_rays(*alone, 0);
+  o = observe_robot(*alone, 0, kSenseProximity);
   EXPECT_EQ(o.proximity_resultant.x, 0.0);
   EXPECT_EQ(o.proximity_robots.y, 0.0);
 }
@@ -172,7 +165,7 @@ TEST(Sensors, ProximityRaysAreThePlainRaysBitForBit) {
     }
     auto w = scripted_world(c, {}, poses);
     for (int i = 0; i < 5; ++i) {
-      const RobotObservation o = sense_rays(*w, i);
+      const RobotObservation o = observe_robot(*w, i, kSenseProximity);
       const PlainRays want = plain_rays(c, poses, i);
       EXPECT_EQ(o.proximity_resultant.x, want.resultant.x) << layout << " " << i;
       EXPECT_EQ(o.proximity_resultant.y, want.resultant.y) << layout << " " << i;
@@ -220,12 +213,10 @@ TEST(Sensors, RangeSectorsSeeWallsAsThePlainRaysBitForBit) {
     const double y = n % 3 == 0 ? edge - rng.uniform(0.0, 0.2) : rng.uniform(-4.0, 4.0);
     const RobotPose pose = RobotPose::at({x, y}, rng.uniform(-kPi, kPi));
     auto w = scripted_world(c, {}, {pose});
-    std::vector<RobotObservation> obs(1);
-    StepContext context(*w);
-    w->observe(kSenseRange, obs, context);
+    const RobotObservation o = observe_robot(*w, 0, kSenseRange);
     const std::array<float, 4> want = plain_wall_sectors(c, pose);
     for (int s = 0; s < 4; ++s) {
-      EXPECT_EQ(obs[0].inputs[kInRangeFront + s], want[s]) << n << " " << s;
+      EXPECT_EQ(o.inputs[kInRangeFront + s], want[s]) << n << " " << s;
       seen += want[s] > 0.0f;
     }
   }
