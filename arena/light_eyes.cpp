@@ -49,14 +49,39 @@ void SenseLightEyes(std::size_t padded, const double* x, const double* y, const 
     const V strength = pmath::HWY_NAMESPACE::ExpLanes(d, exponent);
     const V to_nest =
         pmath::HWY_NAMESPACE::Atan2Lanes(d, hn::Neg(py), hn::Neg(px)) - hn::LoadU(d, heading + i);
+    V delta[4];
     for (int e = 0; e < 4; ++e) {
-      const V delta = hn::Abs(WrapAngleLanes(d, to_nest - hn::Set(d, kEyeOffsets[e])));
+      delta[e] = hn::Abs(WrapAngleLanes(d, to_nest - hn::Set(d, kEyeOffsets[e])));
+    }
+    auto reading = [&](V delta) {
       const V facing = one - hn::Set(d, 2.0) * delta / hn::Set(d, kPi);
       // std::max(0.0, facing), then std::clamp(., 0.0, 1.0), with their NaN and zero rules.
       const V r = strength * hn::IfThenElse(hn::Lt(zero, facing), facing, zero);
-      const V clamped =
-          hn::IfThenElse(hn::Lt(r, zero), zero, hn::IfThenElse(hn::Lt(one, r), one, r));
-      hn::StoreU(hn::DemoteTo(df, clamped), df, readings + e * padded + i);
+      return hn::IfThenElse(hn::Lt(r, zero), zero, hn::IfThenElse(hn::Lt(one, r), one, r));
+    };
+    // Opposite eyes' deltas sum to pi up to roundings, so of front and back (and of left and
+    // right) only the nearer to the bearing can face the light: an eye whose delta is at least
+    // pi / 2 reads exactly 0 (2 delta / pi rounds to at least 1). Where that holds for the
+    // farther of both pairs in every lane, two divisions (the kernel's bottleneck) serve the
+    // four eyes. A NaN delta (every one is, or none) fails the test and takes the general path.
+    const V half_pi = hn::Set(d, 0.5 * kPi);
+    const auto front_nearer = hn::Le(delta[0], delta[2]), left_nearer = hn::Le(delta[1], delta[3]);
+    const auto farther_blind =
+        hn::And(hn::Ge(hn::IfThenElse(front_nearer, delta[2], delta[0]), half_pi),
+                hn::Ge(hn::IfThenElse(left_nearer, delta[3], delta[1]), half_pi));
+    V eye[4];
+    if (HWY_LIKELY(hn::AllTrue(d, farther_blind))) {
+      const V front_back = reading(hn::IfThenElse(front_nearer, delta[0], delta[2]));
+      const V left_right = reading(hn::IfThenElse(left_nearer, delta[1], delta[3]));
+      eye[0] = hn::IfThenElseZero(front_nearer, front_back);
+      eye[2] = hn::IfThenZeroElse(front_nearer, front_back);
+      eye[1] = hn::IfThenElseZero(left_nearer, left_right);
+      eye[3] = hn::IfThenZeroElse(left_nearer, left_right);
+    } else {
+      for (int e = 0; e < 4; ++e) eye[e] = reading(delta[e]);
+    }
+    for (int e = 0; e < 4; ++e) {
+      hn::StoreU(hn::DemoteTo(df, eye[e]), df, readings + e * padded + i);
     }
   }
 }

@@ -102,6 +102,21 @@ TEST(PortableMathLanes, LightEyesAreTheScalarEyesAtEveryLevel) {
   }
   poses.push_back(RobotPose::at({0.0, 0.0}, 0.5));
   poses.push_back(RobotPose::at({-0.0, 1e-9}, -kPi));
+  // Bearings to the nest at and a rounding either side of every eighth of a turn off the
+  // heading: the eyes' boundaries, where an eye and its opposite can both be near pi / 2.
+  for (int i = 0; i < 40; ++i) {
+    const Vec2 p{rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0)};
+    for (int k = -8; k <= 8; ++k) {
+      const double heading = pmath::atan2(-p.y, -p.x) - k * 0.25 * kPi;
+      for (const double h :
+           {std::nextafter(heading, -kInf), heading, std::nextafter(heading, kInf)}) {
+        poses.push_back(RobotPose::at(p, h));
+      }
+    }
+  }
+  // Not a number, where the eyes' general path serves them (their readings are NaN).
+  poses.push_back(RobotPose::at({kNaN, 1.0}, 0.5));
+  poses.push_back(RobotPose::at({1.0, 1.0}, kNaN));
   const double height = 0.5;
   at_every_simd_level([&] {
     LightLanes light;
@@ -113,8 +128,7 @@ TEST(PortableMathLanes, LightEyesAreTheScalarEyesAtEveryLevel) {
       const RobotPose& p = poses[i];
       for (int e = 0; e < 4; ++e) {
         const float want = scalar_eye(p.position.x, p.position.y, p.heading_rad, height, e);
-        if (std::bit_cast<uint32_t>(light.reading(e, i)) != std::bit_cast<uint32_t>(want) &&
-            ++wrong <= 5) {
+        if (!same(light.reading(e, i), want) && ++wrong <= 5) {
           ADD_FAILURE() << "robot " << i << " eye " << e << ": " << light.reading(e, i)
                         << " against " << want;
         }
