@@ -37,7 +37,7 @@ const char* physics_name(PhysicsKind kind);
 
 namespace detail {
 // cos and sin of the last turns: controllers turn in place at one or two fixed speeds tick after
-// tick, so most calls repeat an angle. A pure memo: the values are exactly std::cos/std::sin's.
+// tick, so most calls repeat an angle. A pure memo: the values are exactly pmath::sincos's.
 struct TurnMemo {
   double turn[2] = {0.0, 0.0};
   double cos[2] = {1.0, 1.0};
@@ -47,19 +47,20 @@ struct TurnMemo {
   void cos_sin(double t, double& c, double& s) {
     // The slot is chosen without a branch: robots turning left and right interleave, which a
     // branch per slot would mispredict. A turn is never in both slots (it is stored on a miss).
-    const int k = turn[1] == t;
-    if (turn[k] == t) {
-      c = cos[k];
-      s = sin[k];
-      return;
-    }
-    const pmath::SinCos sc = pmath::sincos(t);
-    c = sc.cos;
-    s = sc.sin;
-    turn[next] = t;
-    cos[next] = c;
-    sin[next] = s;
+    int k = turn[1] == t;
+    if (turn[k] != t) k = remember(t);
+    c = cos[k];
+    s = sin[k];
+  }
+  // Out of line: the engines' step stays small for the controllers whose turns repeat.
+  [[gnu::noinline]] int remember(double t) {
+    const pmath::SinCos sc = std::abs(t) < 0.5 ? pmath::sincos_small(t) : pmath::sincos(t);
+    const int k = next;
+    turn[k] = t;
+    cos[k] = sc.cos;
+    sin[k] = sc.sin;
     next ^= 1;
+    return k;
   }
 };
 

@@ -178,6 +178,13 @@ inline SinCos sincos(double x) {
       return {-c, s};
   }
 }
+// sincos(x) for |x| < 0.5, bit for bit: there its reduction leaves x as it is (q is +0, and
+// x - (+0) is x, a zero too), so skipping it saves only its chain of seven roundings. For a
+// caller whose angles are small (a robot's turn in a tick, at most 0.15 rad): inside sincos,
+// for every caller, the extra branch cost CPFA, DDSA and the Levy walk 4-5 % (measured).
+inline SinCos sincos_small(double x) {
+  return {detail::sin_reduced(x), detail::cos_reduced(x)};
+}
 inline double sin(double x) {
   return sincos(x).sin;
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <vector>
 
 namespace forage {
 namespace {
@@ -114,6 +115,27 @@ TEST(PortableMath, PowForPositiveBases) {
     }
   }
   EXPECT_LE(worst, 8.0);
+}
+
+// The shortcut a robot's turn takes: sincos's bits, without its reduction.
+TEST(PortableMath, SinCosSmallIsSinCosBelowAHalf) {
+  std::vector<double> x = {0.0,
+                           -0.0,
+                           std::numeric_limits<double>::denorm_min(),
+                           -1e-300,
+                           std::nextafter(0.5, 0.0),
+                           -std::nextafter(0.5, 0.0)};
+  for (int i = -2000000; i <= 2000000; ++i) x.push_back(i * 2.4999999e-7);
+  for (int k = 1; k <= 1000; ++k) x.push_back(std::nextafter(0.5, 0.0) / k);
+  int wrong = 0;
+  for (const double v : x) {
+    const pmath::SinCos want = pmath::sincos(v), got = pmath::sincos_small(v);
+    if ((std::bit_cast<uint64_t>(got.sin) != std::bit_cast<uint64_t>(want.sin) ||
+         std::bit_cast<uint64_t>(got.cos) != std::bit_cast<uint64_t>(want.cos)) &&
+        ++wrong <= 5) {
+      ADD_FAILURE() << "sincos_small(" << v << ") is not sincos's";
+    }
+  }
 }
 
 // The bits every trajectory depends on: a change here changes every committed result.
