@@ -69,22 +69,26 @@ void PheromoneField::expire(int64_t tick) {
   }
 }
 
-int PheromoneField::refresh_within(Vec2 p, double radius, int64_t tick) {
-  if (size() == 0) return 0;
-  const double r2 = radius * radius;
-  int refreshed = 0;
+PheromoneField::Refresh PheromoneField::refresh_within(Vec2 p, double radius, int64_t tick,
+                                                       double near) {
+  if (near > radius) throw std::logic_error("PheromoneField::refresh_within: near beyond radius");
+  Refresh result;
+  if (size() == 0) return result;
+  const double r2 = radius * radius, near2 = near * near;
   live_cells_.for_each_set(grid_.cells_near(p, radius), [&](int cell) {
     for (CellEntry& e : cells_[cell]) {
-      if (alive(e) && distance2(e.position, p) <= r2) {
-        if (e.birth_tick != tick) {
-          ++refreshed;
-          e.birth_tick = tick;
-          at_serial(e.serial).birth_tick = tick;
-        }
+      if (!alive(e)) continue;
+      const double d2 = distance2(e.position, p);
+      if (d2 > r2) continue;
+      result.any_near = result.any_near || d2 <= near2;
+      if (e.birth_tick != tick) {
+        ++result.renewed;
+        e.birth_tick = tick;
+        at_serial(e.serial).birth_tick = tick;
       }
     }
   });
-  return refreshed;
+  return result;
 }
 
 double PheromoneField::weight(std::size_t k, int64_t tick) const {

@@ -25,8 +25,14 @@ class PheromoneField {
   PheromoneField(double arena_half_m, double decay_per_s, double min_weight, int ticks_per_second);
 
   void lay(Vec2 position, int64_t tick);
-  // Resets every live marker within `radius` of p to weight 1 at `tick`; returns how many.
-  int refresh_within(Vec2 p, double radius, int64_t tick);
+  // Resets every live marker within `radius` of p to weight 1 at `tick`. Returns how many it
+  // renewed and whether a live marker lies within `near` (at most `radius`) of p: the laying
+  // rule's question, answered by the same pass (any_within(p, near) would give the same).
+  struct Refresh {
+    int renewed = 0;
+    bool any_near = false;
+  };
+  Refresh refresh_within(Vec2 p, double radius, int64_t tick, double near = 0.0);
   // Drops the markers whose weight at `tick` is at most the minimum weight (and requeues the
   // refreshed ones whose queued life ended).
   void expire(int64_t tick);

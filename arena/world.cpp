@@ -237,10 +237,19 @@ void World::lay_pheromones(std::span<const RobotCommand> commands, StepContext& 
     if (stopped(static_cast<int>(i), tick_)) continue;
     if (command.lay == LayPheromone::here) {
       const Vec2 p = poses_[i].position;
-      if (c.pheromone_reinforcement) {
-        pheromones_.refresh_within(p, c.pheromone_refresh_radius_m, tick_);
+      const double clearance = c.pheromone_lay_clearance_m;
+      bool occupied;
+      if (c.pheromone_reinforcement && clearance <= c.pheromone_refresh_radius_m) {
+        // The refresh's pass over the markers around p sees those within the clearance too.
+        occupied =
+            pheromones_.refresh_within(p, c.pheromone_refresh_radius_m, tick_, clearance).any_near;
+      } else {
+        if (c.pheromone_reinforcement) {
+          pheromones_.refresh_within(p, c.pheromone_refresh_radius_m, tick_);
+        }
+        occupied = pheromones_.any_within(p, clearance, &context.lay_hint_[i]);
       }
-      if (!pheromones_.any_within(p, c.pheromone_lay_clearance_m, &context.lay_hint_[i])) {
+      if (!occupied) {
         pheromones_.lay(p, tick_);
         // The robot sits on its new marker: the best hint for its next look-ups.
         context.lay_hint_[i] = context.sense_hint_[i] = pheromones_.laid_total() - 1;

@@ -187,8 +187,8 @@ TEST(Pheromones, ARefreshedMarkerIsRequeuedAtTheEndOfItsQueuedLife) {
   PheromoneField f(5.0, 0.0382, 0.001, 16);
   f.lay({1, 1}, 0);
   f.lay({3, 3}, 0);
-  EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100), 1);
-  EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100), 0);  // already weight 1 this tick
+  EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100).renewed, 1);
+  EXPECT_EQ(f.refresh_within({1.05, 1}, 0.09, 100).renewed, 0);  // already weight 1 this tick
   EXPECT_EQ(f.size(), 2u);
   EXPECT_EQ(f.weight(0, 100), 1.0);
   const int64_t life = f.lifetime_ticks();
@@ -204,9 +204,33 @@ TEST(Pheromones, ARefreshedMarkerIsRequeuedAtTheEndOfItsQueuedLife) {
   f.expire(100 + life);  // dead by its birth, though queued until its queued life ends
   EXPECT_FALSE(f.alive(0));
   EXPECT_FALSE(f.any_within({1, 1}, 0.01));
-  EXPECT_EQ(f.refresh_within({1, 1}, 0.09, 100 + life), 0);  // the dead are not revived
+  EXPECT_EQ(f.refresh_within({1, 1}, 0.09, 100 + life).renewed, 0);  // the dead are not revived
   f.expire(2 * life);
   EXPECT_EQ(f.size(), 0u);
+}
+
+// The laying rule asks the refresh's pass whether a marker lies within the clearance: the
+// answer must be any_within's, with live, dead and just-refreshed markers about.
+TEST(Pheromones, ARefreshSeesTheMarkersWithinTheClearanceAsAnyWithinDoes) {
+  PheromoneField f(5.0, 0.0382, 0.001, 16);
+  const int64_t life = f.lifetime_ticks();
+  Rng rng(3);
+  int64_t tick = 0;
+  int near = 0, probes = 0;
+  for (; tick < 3 * life; tick += 7) {
+    f.expire(tick);
+    f.lay({rng.uniform(0.5, 1.5), rng.uniform(0.5, 1.5)}, tick);
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 p{rng.uniform(0.4, 1.6), rng.uniform(0.4, 1.6)};
+      const bool want = f.any_within(p, 0.05);
+      EXPECT_EQ(f.refresh_within(p, 0.09, tick, 0.05).any_near, want) << "tick " << tick;
+      near += want;
+      ++probes;
+    }
+  }
+  EXPECT_GT(near, probes / 10);  // both answers occur often
+  EXPECT_LT(near, probes * 9 / 10);
+  EXPECT_THROW(f.refresh_within({1, 1}, 0.05, tick, 0.09), std::logic_error);
 }
 
 // SPEC 1 pickup: a seed whose centre is within the pickup radius (0.09 m under `equal`) is
