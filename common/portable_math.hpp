@@ -156,29 +156,18 @@ inline double log(double x) {
 struct SinCos {
   double sin, cos;
 };
-namespace detail {
-// x = q pi / 2 + r: r in [-pi / 4, pi / 4] (about), and q mod 4, the quadrant. Pi / 2 in
-// three parts of 33 bits each (q * part is exact).
-struct Reduced {
-  double r;
-  int quadrant;
-};
-inline Reduced reduce_quadrant(double x) {
-  constexpr double kP1 = 1.5707963267341256, kP2 = 6.077100506303966e-11,
-                   kP3 = 2.0222662487959506e-21;
-  const double q = round_to_integer(x * 0.6366197723675814);
-  return {((x - q * kP1) - q * kP2) - q * kP3, static_cast<int>(static_cast<int64_t>(q) & 3)};
-}
-}  // namespace detail
-
 inline SinCos sincos(double x) {
   if (!(x - x == 0.0)) {  // infinite or NaN
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan};
   }
-  const auto [r, quadrant] = detail::reduce_quadrant(x);
+  // x = q pi / 2 + r, pi / 2 in three parts of 33 bits each (q * part is exact).
+  constexpr double kP1 = 1.5707963267341256, kP2 = 6.077100506303966e-11,
+                   kP3 = 2.0222662487959506e-21;
+  const double q = detail::round_to_integer(x * 0.6366197723675814);
+  const double r = ((x - q * kP1) - q * kP2) - q * kP3;
   const double s = detail::sin_reduced(r), c = detail::cos_reduced(r);
-  switch (quadrant) {
+  switch (static_cast<int64_t>(q) & 3) {
     case 0:
       return {s, c};
     case 1:
@@ -196,34 +185,11 @@ inline SinCos sincos(double x) {
 inline SinCos sincos_small(double x) {
   return {detail::sin_reduced(x), detail::cos_reduced(x)};
 }
-// sincos(x).sin and .cos bit for bit, each with the one polynomial its quadrant needs.
 inline double sin(double x) {
-  if (!(x - x == 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  const auto [r, quadrant] = detail::reduce_quadrant(x);
-  switch (quadrant) {
-    case 0:
-      return detail::sin_reduced(r);
-    case 1:
-      return detail::cos_reduced(r);
-    case 2:
-      return -detail::sin_reduced(r);
-    default:
-      return -detail::cos_reduced(r);
-  }
+  return sincos(x).sin;
 }
 inline double cos(double x) {
-  if (!(x - x == 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  const auto [r, quadrant] = detail::reduce_quadrant(x);
-  switch (quadrant) {
-    case 0:
-      return detail::cos_reduced(r);
-    case 1:
-      return -detail::sin_reduced(r);
-    case 2:
-      return -detail::cos_reduced(r);
-    default:
-      return detail::sin_reduced(r);
-  }
+  return sincos(x).cos;
 }
 inline double tan(double x) {
   const SinCos sc = sincos(x);

@@ -138,32 +138,6 @@ TEST(PortableMath, SinCosSmallIsSinCosBelowAHalf) {
   }
 }
 
-// sin and cos alone compute only the polynomial their quadrant needs: sincos's bits still.
-TEST(PortableMath, SinAndCosAreSinCosBitForBit) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<double> x = {0.0,
-                           -0.0,
-                           kInf,
-                           -kInf,
-                           std::numeric_limits<double>::quiet_NaN(),
-                           1e300,
-                           -1e300,
-                           std::numeric_limits<double>::denorm_min()};
-  for (int i = -2000000; i <= 2000000; ++i) x.push_back(i * 5.0000001e-5);  // every quadrant
-  int wrong = 0;
-  for (const double v : x) {
-    const pmath::SinCos want = pmath::sincos(v);
-    const double s = pmath::sin(v), c = pmath::cos(v);
-    const bool same_sin = std::bit_cast<uint64_t>(s) == std::bit_cast<uint64_t>(want.sin) ||
-                          (std::isnan(s) && std::isnan(want.sin));
-    const bool same_cos = std::bit_cast<uint64_t>(c) == std::bit_cast<uint64_t>(want.cos) ||
-                          (std::isnan(c) && std::isnan(want.cos));
-    if (!(same_sin && same_cos) && ++wrong <= 5) {
-      ADD_FAILURE() << "sin or cos of " << v << " is not sincos's";
-    }
-  }
-}
-
 // The bits every trajectory depends on: a change here changes every committed result.
 TEST(PortableMath, PinnedResults) {
   EXPECT_EQ(std::bit_cast<uint64_t>(pmath::exp(-2.0 / 3.0)), 0x3fe06de9bcee72deULL);
