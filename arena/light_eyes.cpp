@@ -62,8 +62,9 @@ void SenseLightEyes(std::size_t padded, const double* x, const double* y, const 
     // Opposite eyes' deltas sum to pi up to roundings, so of front and back (and of left and
     // right) only the nearer to the bearing can face the light: an eye whose delta is at least
     // pi / 2 reads exactly 0 (2 delta / pi rounds to at least 1). Where that holds for the
-    // farther of both pairs in every lane, two divisions (the kernel's bottleneck) serve the
-    // four eyes. A NaN delta (every one is, or none) fails the test and takes the general path.
+    // farther of both pairs in every lane, two divisions serve the four eyes (the divisions
+    // were the kernel's hottest instructions). A NaN delta (every one is, or none) fails the
+    // test and takes the general path.
     const V half_pi = hn::Set(d, 0.5 * kPi);
     const auto front_nearer = hn::Le(delta[0], delta[2]), left_nearer = hn::Le(delta[1], delta[3]);
     const auto farther_blind =
