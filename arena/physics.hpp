@@ -54,7 +54,7 @@ struct TurnMemo {
   }
   // Out of line: the engines' step stays small for the controllers whose turns repeat.
   [[gnu::noinline]] int remember(double t) {
-    const pmath::SinCos sc = std::abs(t) < 0.5 ? pmath::sincos_small(t) : pmath::sincos(t);
+    const pmath::SinCos sc = pmath::sincos_for_small_angles(t);
     const int k = next;
     turn[k] = t;
     cos[k] = sc.cos;

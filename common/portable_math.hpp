@@ -7,7 +7,7 @@
 // the true value over the domains the tests sweep (tests/arena/test_portable_math.cpp); sin
 // and cos reduce their argument with a three-part pi / 2, exact for |x| < 2^19 pi / 2.
 #include <bit>
-#include <cmath>  // std::signbit only
+#include <cmath>  // std::abs and std::signbit only
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -178,12 +178,14 @@ inline SinCos sincos(double x) {
       return {-c, s};
   }
 }
-// sincos(x) for |x| < 0.5, bit for bit: there its reduction leaves x as it is (q is +0, and
-// x - (+0) is x, a zero too), so skipping it saves only its chain of seven roundings. For a
-// caller whose angles are small (a robot's turn in a tick, at most 0.15 rad): inside sincos,
-// for every caller, the extra branch cost CPFA, DDSA and the Levy walk 4-5 % (measured).
-inline SinCos sincos_small(double x) {
-  return {detail::sin_reduced(x), detail::cos_reduced(x)};
+// sincos(x) bit for bit, without the reduction where |x| < 0.5: there it leaves x as it is (q
+// is +0, and x - (+0) is x, a zero too), so skipping it saves only its chain of seven roundings.
+// For a caller whose angles are mostly small (a robot's turn in a tick, at most 0.15 rad):
+// inside sincos, for every caller, the extra branch cost CPFA, DDSA and the Levy walk 4-5 %
+// (measured).
+inline SinCos sincos_for_small_angles(double x) {
+  if (std::abs(x) < 0.5) return {detail::sin_reduced(x), detail::cos_reduced(x)};
+  return sincos(x);
 }
 inline double sin(double x) {
   return sincos(x).sin;

@@ -117,23 +117,32 @@ TEST(PortableMath, PowForPositiveBases) {
   EXPECT_LE(worst, 8.0);
 }
 
-// The shortcut a robot's turn takes: sincos's bits, without its reduction.
-TEST(PortableMath, SinCosSmallIsSinCosBelowAHalf) {
+// The shortcut a robot's turn takes: sincos's bits, with and without its reduction.
+TEST(PortableMath, SinCosForSmallAnglesIsSinCos) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> x = {0.0,
                            -0.0,
                            std::numeric_limits<double>::denorm_min(),
                            -1e-300,
                            std::nextafter(0.5, 0.0),
-                           -std::nextafter(0.5, 0.0)};
+                           -std::nextafter(0.5, 0.0),
+                           0.5,
+                           -0.5,
+                           std::nextafter(0.5, 1.0),
+                           2.0,
+                           -100.0,
+                           kInf,
+                           std::numeric_limits<double>::quiet_NaN()};
   for (int i = -2000000; i <= 2000000; ++i) x.push_back(i * 2.4999999e-7);
   for (int k = 1; k <= 1000; ++k) x.push_back(std::nextafter(0.5, 0.0) / k);
+  for (int i = -200000; i <= 200000; ++i) x.push_back(i * 2.0000001e-5);  // and beyond the shortcut
   int wrong = 0;
   for (const double v : x) {
-    const pmath::SinCos want = pmath::sincos(v), got = pmath::sincos_small(v);
+    const pmath::SinCos want = pmath::sincos(v), got = pmath::sincos_for_small_angles(v);
     if ((std::bit_cast<uint64_t>(got.sin) != std::bit_cast<uint64_t>(want.sin) ||
          std::bit_cast<uint64_t>(got.cos) != std::bit_cast<uint64_t>(want.cos)) &&
         ++wrong <= 5) {
-      ADD_FAILURE() << "sincos_small(" << v << ") is not sincos's";
+      ADD_FAILURE() << "sincos_for_small_angles(" << v << ") is not sincos's";
     }
   }
 }
