@@ -182,29 +182,29 @@ void World::sense_range(int i, RobotObservation& o) const {
   double gap[4] = {reach, reach, reach, reach};
   if (nearest) o.obstacle_gap_m = std::numeric_limits<double>::infinity();
   // Robots: classify by the bearing of their centre without trigonometry, in the robot's frame
-  // (ahead, to the left); the nearest one's bearing is computed once at the end. The gap is
-  // non-decreasing in the squared distance, so a robot farther than the nearest one so far (in
-  // its sector, or at all) cannot change a reading, and its square root is skipped.
+  // (ahead, to the left); the nearest one's bearing is computed once at the end. A sector's
+  // reading is the least gap of its robots: every robot in sight is taken into all four minima,
+  // its own sector's chosen by a select, so that the gaps stay in registers (an indexed update
+  // waited on its last store; 1-2 % of a NeatFA robot-tick). The gap is non-decreasing in the
+  // squared distance, so for the nearest obstacle a robot farther than the nearest one so far
+  // cannot change it, and its square root is skipped.
   const Vec2 dir = pose.facing;
   const double seen = c.range_sight_m();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   Vec2 nearest_robot_rel{0.0, 0.0};
   double nearest_robot_gap = kInf, nearest_d2 = kInf;
-  double sector_d2[4] = {kInf, kInf, kInf, kInf};
   auto gap_at = [r](double d2) { return std::max(0.0, std::sqrt(d2) - 2 * r); };
   for (const int j : near_.of(static_cast<std::size_t>(i))) {
     const Vec2 d = poses_[j].position - pose.position;
     const double d2 = d.norm2();
-    if (d2 >= seen * seen) continue;
+    if (!(d2 < seen * seen)) continue;  // NaN too, which no minimum below may take
     const double ahead = d.x * dir.x + d.y * dir.y;
     const double left = dir.x * d.y - dir.y * d.x;
     if (sectors) {
       const int s =
           ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
-      if (d2 <= sector_d2[s]) {
-        sector_d2[s] = d2;
-        gap[s] = std::min(gap[s], gap_at(d2));
-      }
+      const double g = gap_at(d2);
+      for (int k = 0; k < 4; ++k) gap[k] = k == s ? std::min(gap[k], g) : gap[k];
     }
     if (nearest && d2 <= nearest_d2) {
       nearest_d2 = d2;

@@ -142,27 +142,35 @@ PlainRays plain_rays(const WorldConfig& c, const std::vector<RobotPose>& poses, 
   return out;
 }
 
+// `count` robots apart from each other, within 0.3 m of `centre` along each axis (inside the
+// walls), with random headings.
+std::vector<RobotPose> crowd_around(const WorldConfig& c, Vec2 centre, int count, Rng& rng) {
+  const double edge = c.arena_half_m - c.robot_radius_m;
+  std::vector<RobotPose> poses;
+  while (static_cast<int>(poses.size()) < count) {
+    const Vec2 q{std::clamp(centre.x + rng.uniform(-0.3, 0.3), -edge, edge),
+                 std::clamp(centre.y + rng.uniform(-0.3, 0.3), -edge, edge)};
+    const bool apart = std::all_of(poses.begin(), poses.end(), [&](const RobotPose& o) {
+      return distance2(o.position, q) >= 4 * c.robot_radius_m * c.robot_radius_m;
+    });
+    if (apart) poses.push_back(RobotPose::at(q, rng.uniform(-kPi, kPi)));
+  }
+  return poses;
+}
+
 TEST(Sensors, ProximityRaysAreThePlainRaysBitForBit) {
   const WorldConfig c;
   Rng rng(20261222);
   const double edge = c.arena_half_m - c.robot_radius_m;
   int walls_seen = 0, robots_seen = 0;
   for (int layout = 0; layout < 400; ++layout) {
-    // Five robots crowded within 0.5 m of a random point, a third of the time in a corner and
+    // Five robots crowded around a random point, a third of the time in a corner and
     // a third against a wall, so that rays meet robots, walls and both.
     const int kind = layout % 3;
     Vec2 centre{rng.uniform(-4.5, 4.5), rng.uniform(-4.5, 4.5)};
     if (kind > 0) centre.x = edge - 0.2;
     if (kind > 1) centre.y = -(edge - 0.2);
-    std::vector<RobotPose> poses;
-    while (poses.size() < 5) {
-      const Vec2 q{std::clamp(centre.x + rng.uniform(-0.3, 0.3), -edge, edge),
-                   std::clamp(centre.y + rng.uniform(-0.3, 0.3), -edge, edge)};
-      const bool apart = std::all_of(poses.begin(), poses.end(), [&](const RobotPose& o) {
-        return distance2(o.position, q) >= 4 * c.robot_radius_m * c.robot_radius_m;
-      });
-      if (apart) poses.push_back(RobotPose::at(q, rng.uniform(-kPi, kPi)));
-    }
+    const std::vector<RobotPose> poses = crowd_around(c, centre, 5, rng);
     auto w = scripted_world(c, {}, poses);
     for (int i = 0; i < 5; ++i) {
       const RobotObservation o = observe_robot(*w, i, kSenseProximity);
@@ -221,6 +229,56 @@ TEST(Sensors, RangeSectorsSeeWallsAsThePlainRaysBitForBit) {
     }
   }
   EXPECT_GT(seen, 4000);  // most robots see a wall in one sector or more
+}
+
+// The range sectors' view of other robots as plainly as the SPEC puts it: each sector reads the
+// least gap of the robots in sight whose centre lies in it. The sensor takes every robot into
+// all four minima through a select; that must not change a bit.
+// `crowded` counts the sectors with two robots or more in sight.
+std::array<float, 4> plain_robot_sectors(const WorldConfig& c, const std::vector<RobotPose>& poses,
+                                         int i, int& crowded) {
+  const double r = c.robot_radius_m, reach = c.range_reach_m, seen = c.range_sight_m();
+  const RobotPose& me = poses[i];
+  double gap[4] = {reach, reach, reach, reach};
+  int in_sight[4] = {0, 0, 0, 0};
+  for (std::size_t j = 0; j < poses.size(); ++j) {
+    if (static_cast<int>(j) == i) continue;
+    const Vec2 d = poses[j].position - me.position;
+    const double d2 = d.norm2();
+    if (d2 >= seen * seen) continue;
+    const double ahead = d.x * me.facing.x + d.y * me.facing.y;
+    const double left = me.facing.x * d.y - me.facing.y * d.x;
+    const int s = ahead >= std::abs(left) ? 0 : (-ahead > std::abs(left) ? 2 : (left > 0 ? 1 : 3));
+    gap[s] = std::min(gap[s], std::max(0.0, std::sqrt(d2) - 2 * r));
+    crowded += ++in_sight[s] == 2;
+  }
+  std::array<float, 4> out{};
+  for (int s = 0; s < 4; ++s)
+    out[s] = static_cast<float>(gap[s] < reach ? 1.0 - gap[s] / reach : 0.0);
+  return out;
+}
+
+TEST(Sensors, RangeSectorsSeeRobotsAsThePlainMinimumBitForBit) {
+  const WorldConfig c;
+  Rng rng(20261222);
+  int seen = 0, crowded = 0;
+  for (int layout = 0; layout < 400; ++layout) {
+    // Eight robots crowded around a point away from the walls, so that a sector sees
+    // no robot, one, or several.
+    const Vec2 centre{rng.uniform(-4.0, 4.0), rng.uniform(-4.0, 4.0)};
+    const std::vector<RobotPose> poses = crowd_around(c, centre, 8, rng);
+    auto w = scripted_world(c, {}, poses);
+    for (int i = 0; i < 8; ++i) {
+      const RobotObservation o = observe_robot(*w, i, kSenseRange);
+      const std::array<float, 4> want = plain_robot_sectors(c, poses, i, crowded);
+      for (int s = 0; s < 4; ++s) {
+        EXPECT_EQ(o.inputs[kInRangeFront + s], want[s]) << layout << " " << i << " " << s;
+        seen += want[s] > 0.0f;
+      }
+    }
+  }
+  EXPECT_GT(seen, 4000);    // sectors see robots
+  EXPECT_GT(crowded, 500);  // and often more than one, whose least gap is the reading
 }
 
 TEST(Sensors, CompassBiasAndBinaryInputs) {
