@@ -187,6 +187,11 @@ TEST(Sensors, ProximityRaysAreThePlainRaysBitForBit) {
   EXPECT_GT(robots_seen, 500);
 }
 
+// A range sector's reading of its least gap (SPEC 2).
+float plain_sector_reading(double gap, double reach) {
+  return static_cast<float>(gap < reach ? 1.0 - gap / reach : 0.0);
+}
+
 // The range sectors' view of the walls as plainly as the SPEC puts it: every wall within
 // reach along every sector's nearest ray, with its cosine. The sensor skips the cosines of
 // rays that cannot reach the wall; that must not change a bit.
@@ -205,7 +210,7 @@ std::array<float, 4> plain_wall_sectors(const WorldConfig& c, const RobotPose& p
       if (phi >= 0.5 * kPi) continue;
       gap = std::min(gap, std::max(0.0, dist[w] / pmath::cos(phi) - r));
     }
-    out[s] = static_cast<float>(gap < reach ? 1.0 - gap / reach : 0.0);
+    out[s] = plain_sector_reading(gap, reach);
   }
   return out;
 }
@@ -253,8 +258,7 @@ std::array<float, 4> plain_robot_sectors(const WorldConfig& c, const std::vector
     crowded += ++in_sight[s] == 2;
   }
   std::array<float, 4> out{};
-  for (int s = 0; s < 4; ++s)
-    out[s] = static_cast<float>(gap[s] < reach ? 1.0 - gap[s] / reach : 0.0);
+  for (int s = 0; s < 4; ++s) out[s] = plain_sector_reading(gap[s], reach);
   return out;
 }
 
