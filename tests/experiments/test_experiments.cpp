@@ -535,6 +535,31 @@ TEST(BeyondThePaper, CrowdMeasuresWhereTheRobotsStandStill) {
   fs::remove_all(dir);
 }
 
+// results/same_controllers.py: the same controller under two builds. With one build as both, every
+// trial is the same, so the paired difference is exactly zero; bad input is one error line with
+// exit status 2 and writes nothing.
+TEST(BeyondThePaper, SameControllersUnderOneBuildDifferByNothing) {
+  const fs::path dir = scratch("same-controllers-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / "same.md";
+  const std::string script =
+      fmt::format("{}/results/same_controllers.py --old {} --new {} --at HEAD --trials 2 --out {} ",
+                  FORAGE_SOURCE_DIR, FORAGE_BINARY, FORAGE_BINARY, out.string());
+  const std::string genome = "results/neatfa/general/champion.json";
+  ASSERT_EQ(std::system((script + genome + ":2").c_str()), 0);
+  const std::string md = read_file(out);
+  const std::size_t row = md.find("| `" + genome + "` | 2 | ");
+  ASSERT_NE(row, std::string::npos) << md;
+  EXPECT_NE(md.find("| +0.0 [+0.0, +0.0] |", row), std::string::npos) << md;
+  fs::remove(out);
+  const fs::path err = dir / "err.txt";
+  EXPECT_EQ(WEXITSTATUS(std::system((script + genome + " 2> " + err.string()).c_str())), 2);
+  EXPECT_EQ(read_file(err), "same_controllers.py: error: " + genome +
+                                ": expected GENOME:ROBOTS with ROBOTS a positive count\n");
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
 // results/summary_diff.py puts runs side by side: a column per file in the order given, a row
 // per row of the last file, an empty cell where an earlier file lacks the row; mismatched
 // labels are one error line.
