@@ -1,16 +1,16 @@
 // The robots' sensors (SPEC 2): light eyes, range detectors, compass, holding, seed here,
 // pheromone here and the bias, plus the localisation CPFA and DDSA assume.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
 
 #include "arena/errors.hpp"
-#include "arena/light_eyes.hpp"
+#include "arena/sensor_lanes.hpp"
 #include "arena/world.hpp"
 #include "common/multiversion.hpp"
-#include "common/portable_math.hpp"
 
 namespace forage {
 namespace {
@@ -34,17 +34,6 @@ float pm1(bool b) {
   return b ? 1.0f : -1.0f;
 }
 
-// Whether a wall `dist` from the centre along its normal, seen along a ray `phi` off the normal
-// (0 < phi < pi / 2), lies beyond the reach of a range sector: dist / cos phi - r >= reach.
-// Shown without the cosine, from cos phi <= 1 - phi^2 / 2 + phi^4 / 24 (for every phi); the
-// margins of 1e-9 are far beyond the roundings of pmath::cos and of the division, so a wall
-// this rejects would have read nothing.
-bool wall_beyond_reach(double dist, double phi, double r, double reach) {
-  const double z = phi * phi;
-  const double cos_bound = 1.0 - 0.5 * z + z * z / 24.0;
-  return dist >= (cos_bound + 1e-9) * (r + reach + 1e-9);
-}
-
 // A range detector's or proximity ray's reading of the nearest thing at `gap` from the body.
 double reading_at(double gap, double reach) {
   return gap < reach ? 1.0 - gap / reach : 0.0;
@@ -56,49 +45,62 @@ bool near_a_wall(const WorldConfig& c, Vec2 p) {
   return std::abs(p.x) > far || std::abs(p.y) > far;
 }
 
+// The sensors whose kernels run over lanes of robots (arena/sensor_lanes.hpp), and those kernels
+// for the sensors asked for, over the robots staged.
+constexpr unsigned kLaneSensors = kSenseLight | kSenseRange;
+void sense_lanes(unsigned sensors, const WorldConfig& c, SensorLanes& lanes) {
+  if (sensors & kSenseLight) lanes.sense_light(c.light_height_m);
+  if (sensors & kSenseRange) lanes.sense_walls(c.robot_radius_m, c.range_reach_m);
+}
+
 }  // namespace
 
-void World::stage_light(LightLanes& light, std::size_t first) const {
-  for (std::size_t i = 0; i < poses_.size(); ++i) light.set(first + i, poses_[i]);
+void World::stage_lanes(SensorLanes& lanes, std::size_t first) const {
+  for (std::size_t i = 0; i < poses_.size(); ++i) {
+    lanes.set(first + i, poses_[i], config_->arena_half_m);
+  }
 }
 
 void World::observe(unsigned sensors, std::span<RobotObservation> out, StepContext& context) const {
   check_context(context);
-  if (sensors & kSenseLight) {
-    context.light_.resize(poses_.size());
-    stage_light(context.light_, 0);
-    context.light_.sense(config_->light_height_m);
+  if (sensors & kLaneSensors) {
+    context.lanes_.resize(poses_.size());
+    stage_lanes(context.lanes_, 0);
+    sense_lanes(sensors, *config_, context.lanes_);
   }
-  observe_staged(sensors, out, context, context.light_, 0);
+  observe_staged(sensors, out, context, context.lanes_, 0);
 }
 
 void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t> active,
                    unsigned sensors, std::span<RobotObservation> out,
-                   std::span<StepContext> contexts, LightLanes& light) {
+                   std::span<StepContext> contexts, SensorLanes& lanes) {
   std::size_t robots = 0, staged = 0;
+  const WorldConfig& first = worlds.front()->config();
   for (std::size_t t = 0; t < worlds.size(); ++t) {
     worlds[t]->check_context(contexts[t]);
-    if (worlds[t]->config().light_height_m != worlds.front()->config().light_height_m) {
-      throw std::logic_error("observe_batch: the worlds' lights are at different heights");
+    const WorldConfig& c = worlds[t]->config();
+    if (c.light_height_m != first.light_height_m || c.robot_radius_m != first.robot_radius_m ||
+        c.range_reach_m != first.range_reach_m) {
+      throw std::logic_error("observe_batch: the worlds' lights or range sensors differ");
     }
     if (active[t]) robots += static_cast<std::size_t>(worlds[t]->robot_count());
   }
   if (robots == 0) return;
-  if (sensors & kSenseLight) {
-    light.resize(robots);
+  if (sensors & kLaneSensors) {
+    lanes.resize(robots);
     for (std::size_t t = 0; t < worlds.size(); ++t) {
       if (!active[t]) continue;
-      worlds[t]->stage_light(light, staged);
+      worlds[t]->stage_lanes(lanes, staged);
       staged += static_cast<std::size_t>(worlds[t]->robot_count());
     }
-    light.sense(worlds.front()->config().light_height_m);
+    sense_lanes(sensors, first, lanes);
   }
   std::size_t at = 0;  // where world t's observations start
   staged = 0;
   for (std::size_t t = 0; t < worlds.size(); ++t) {
     const auto n = static_cast<std::size_t>(worlds[t]->robot_count());
     if (active[t]) {
-      worlds[t]->observe_staged(sensors, out.subspan(at, n), contexts[t], light, staged);
+      worlds[t]->observe_staged(sensors, out.subspan(at, n), contexts[t], lanes, staged);
       staged += n;
     }
     at += n;
@@ -106,7 +108,7 @@ void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t
 }
 
 FORAGE_MULTIVERSION void World::observe_staged(unsigned sensors, std::span<RobotObservation> out,
-                                               StepContext& context, const LightLanes& light,
+                                               StepContext& context, const SensorLanes& lanes,
                                                std::size_t first) const {
   const WorldConfig& c = *config_;
   const std::size_t n = poses_.size();
@@ -123,16 +125,16 @@ FORAGE_MULTIVERSION void World::observe_staged(unsigned sensors, std::span<Robot
     o.inputs.fill(0.0f);
     o.inputs[kInBias] = 1.0f;
     if (sensors & kSenseLight) {
-      for (int e = 0; e < 4; ++e) o.inputs[kInLightFront + e] = light.reading(e, first + i);
+      for (int e = 0; e < 4; ++e) o.inputs[kInLightFront + e] = lanes.light_reading(e, first + i);
     }
     if (sensors & kSenseRange) {
       if (sensors & kSenseObstacle) {
-        sense_range<true, true>(static_cast<int>(i), o);
+        sense_range<true, true>(static_cast<int>(i), o, lanes, first + i);
       } else {
-        sense_range<true, false>(static_cast<int>(i), o);
+        sense_range<true, false>(static_cast<int>(i), o, lanes, first + i);
       }
     } else if (sensors & kSenseObstacle) {
-      sense_range<false, true>(static_cast<int>(i), o);
+      sense_range<false, true>(static_cast<int>(i), o, lanes, first + i);
     }
     if (c.errors.sensor_noise > 0) add_sensor_noise(sensors, static_cast<int>(i), o);
     if (sensors & kSenseProximity) sense_proximity(static_cast<int>(i), o);
@@ -171,15 +173,17 @@ void World::add_sensor_noise(unsigned sensors, int robot, RobotObservation& o) c
 // Range detectors: four 90-degree sectors seeing robots and walls up to range_reach_m beyond
 // the body; reading 1 - gap / reach. A robot is seen in the sector holding the bearing of its
 // centre, at the gap between the two bodies. A wall is seen along the sector's ray closest to
-// the wall's normal, at the gap along that ray. With `sectors` the four readings are set, with
-// `nearest` the nearest obstacle (obstacle_gap_m, obstacle_direction).
+// the wall's normal, at the gap along that ray (the lanes' SenseWalls). With `sectors` the four
+// readings are set, with `nearest` the nearest obstacle (obstacle_gap_m, obstacle_direction).
 template <bool sectors, bool nearest>
-void World::sense_range(int i, RobotObservation& o) const {
+void World::sense_range(int i, RobotObservation& o, const SensorLanes& lanes,
+                        std::size_t lane) const {
   const WorldConfig& c = *config_;
   const double r = c.robot_radius_m;
   const double reach = c.range_reach_m;
   const RobotPose& pose = poses_[i];
-  double gap[4] = {reach, reach, reach, reach};
+  double gap[4];
+  for (int s = 0; s < 4; ++s) gap[s] = sectors ? lanes.wall_gap_in(s, lane) : reach;
   if (nearest) o.obstacle_gap_m = std::numeric_limits<double>::infinity();
   // Robots: classify by the bearing of their centre without trigonometry, in the robot's frame
   // (ahead, to the left); the nearest one's bearing is computed once at the end. A sector's
@@ -219,28 +223,14 @@ void World::sense_range(int i, RobotObservation& o) const {
     o.obstacle_gap_m = nearest_robot_gap;
     o.obstacle_direction = nearest_robot_rel;
   }
-  // Walls: east, north, west, south; distance from the centre along the outward normal.
-  const double h = c.arena_half_m;
-  const double wall_dist[4] = {h - pose.position.x, h - pose.position.y, h + pose.position.x,
-                               h + pose.position.y};
-  const bool near_wall = near_a_wall(c, pose.position);
+  // Walls, for the nearest obstacle.
+  const std::array<double, 4> wall_dist = wall_distances(c.arena_half_m, pose.position);
+  const bool near_wall = nearest && near_a_wall(c, pose.position);
   for (int w = 0; near_wall && w < 4; ++w) {
     const double dist = wall_dist[w];
-    if (dist - r >= reach) continue;
-    const double normal_rel = wrap_angle(w * 0.5 * kPi - pose.heading_rad);
-    if (nearest && dist - r < o.obstacle_gap_m) {
+    if (dist - r < reach && dist - r < o.obstacle_gap_m) {
       o.obstacle_gap_m = std::max(0.0, dist - r);
-      o.obstacle_direction = unit(normal_rel);
-    }
-    for (int s = 0; sectors && s < 4; ++s) {
-      // Angle between the wall normal and the nearest ray of sector s.
-      const double off = std::abs(wrap_angle(normal_rel - kEyeOffsets[s]));
-      const double phi = std::max(0.0, off - 0.25 * kPi);
-      if (phi >= 0.5 * kPi || (phi != 0.0 && wall_beyond_reach(dist, phi, r, reach))) continue;
-      // The wall's normal within the sector (phi = 0, cos 1 exactly) needs no cosine or division.
-      const double along = phi == 0.0 ? dist : dist / pmath::cos(phi);
-      const double g = std::max(0.0, along - r);
-      gap[s] = std::min(gap[s], g);
+      o.obstacle_direction = unit(wrap_angle(w * 0.5 * kPi - pose.heading_rad));
     }
   }
   for (int s = 0; sectors && s < 4; ++s) {

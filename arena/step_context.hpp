@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "arena/geometry.hpp"
-#include "arena/light_eyes.hpp"
+#include "arena/sensor_lanes.hpp"
 
 namespace forage {
 
@@ -29,8 +29,8 @@ class StepContext {
   // many ticks to wait before trying to find one again (<= 0).
   std::vector<Vec2> seed_free_centre_;
   std::vector<int> seed_free_state_;
-  // observe()'s scratch for the light sensor: this world's robots in the kernel's lanes.
-  LightLanes light_;
+  // observe()'s scratch for the lane sensors: this world's robots in the kernels' lanes.
+  SensorLanes lanes_;
 };
 
 }  // namespace forage

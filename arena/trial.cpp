@@ -66,7 +66,7 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
   }
 
   std::vector<uint8_t> active(k_trials, 1);
-  LightLanes light;  // observe_batch's scratch
+  SensorLanes lanes;  // observe_batch's scratch
   std::vector<RobotObservation> observations(k_trials * robots);
   std::vector<RobotCommand> commands(k_trials * robots);
   std::vector<TrialResult> results(k_trials);
@@ -82,7 +82,7 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
     if (config.end_when_all_delivered && worlds[t]->all_delivered()) finish(t);
   }
   for (int64_t tick = 0; tick < max_ticks && running > 0; ++tick) {
-    observe_batch(views, active, sensors, observations, steps, light);
+    observe_batch(views, active, sensors, observations, steps, lanes);
     controller->act(views, active, observations, commands);
     for (std::size_t t = 0; t < k_trials; ++t) {
       if (!active[t]) continue;

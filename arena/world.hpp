@@ -58,7 +58,7 @@ class World {
   void observe(unsigned sensors, std::span<RobotObservation> out, StepContext& context) const;
   friend void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t> active,
                             unsigned sensors, std::span<RobotObservation> out,
-                            std::span<StepContext> contexts, LightLanes& light);
+                            std::span<StepContext> contexts, SensorLanes& lanes);
   // Advances one tick: lays pheromones, moves robots, then pickups, deliveries and decay.
   void step(std::span<const RobotCommand> commands, StepContext& context);
 
@@ -106,11 +106,12 @@ class World {
 
  private:
   void check_context(const StepContext& context) const;
-  // observe() in two parts: this world's robots into the light kernel's lanes from `first` on;
-  // then everything, the light eyes read from those lanes (after LightLanes::sense).
-  void stage_light(LightLanes& light, std::size_t first) const;
+  // observe() in two parts: this world's robots into the sensor kernels' lanes from `first` on;
+  // then everything, the light eyes and the range sectors' walls read from those lanes (after
+  // SensorLanes::sense_light and sense_walls).
+  void stage_lanes(SensorLanes& lanes, std::size_t first) const;
   void observe_staged(unsigned sensors, std::span<RobotObservation> out, StepContext& context,
-                      const LightLanes& light, std::size_t first) const;
+                      const SensorLanes& lanes, std::size_t first) const;
   bool stopped(int robot, int64_t tick) const { return failure_tick_[robot] <= tick; }
   // The error models' parts of a tick (each called only when its model is on).
   void add_wheel_noise();
@@ -131,10 +132,12 @@ class World {
   }
   bool found_seed_free_zone(int robot, StepContext& context) const;
   void index_robots();
-  // With `sectors` the four range readings, with `nearest` the nearest obstacle; each
-  // combination compiled on its own, so that neither carries the other's work.
+  // With `sectors` the four range readings (the walls' gaps from lane `lane` of `lanes`, after
+  // sense_walls), with `nearest` the nearest obstacle; each combination compiled on its own, so
+  // that neither carries the other's work.
   template <bool sectors, bool nearest>
-  void sense_range(int robot, RobotObservation& o) const;
+  void sense_range(int robot, RobotObservation& o, const SensorLanes& lanes,
+                   std::size_t lane) const;
 
   void sense_proximity(int robot, RobotObservation& o) const;
   bool sense_wall_rays(const RobotPose& pose, double (&wall_gap)[kProximityRays]) const;
@@ -175,10 +178,11 @@ class World {
 
 // observe() of every active world of a lockstep batch (out and contexts: robot_count() a world,
 // in the worlds' order; an inactive world's part is left alone): the same observations, with the
-// light eyes of the whole batch's robots in one pass of the kernel. `light` is scratch.
+// light eyes and the range sectors' walls of the whole batch's robots in one pass of each
+// kernel. `lanes` is scratch.
 void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t> active,
                    unsigned sensors, std::span<RobotObservation> out,
-                   std::span<StepContext> contexts, LightLanes& light);
+                   std::span<StepContext> contexts, SensorLanes& lanes);
 
 // Start poses (SPEC 1). `square`: uniform in the start square, not overlapping, random headings;
 // the square grows when the swarm would cover more than a third of it (a large swarm). `grid`:

@@ -35,9 +35,6 @@ inline double horner(double z, const double (&c)[N]) {
   return p;
 }
 
-// The constants below are shared with the vector versions (portable_math_lanes-inl.h), which
-// must compute the same bits.
-
 // exp: x = k ln 2 + r, k the nearest integer of x log2(e); ln 2 in two parts, the first with 32
 // significant bits, so k * its first part is exact. Beyond [kExpMin, kExpMax]: 0 and infinity.
 inline constexpr double kLog2E = 1.4426950408889634;

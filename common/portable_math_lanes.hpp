@@ -1,12 +1,12 @@
 #pragma once
-// pmath::exp and pmath::atan2 as the Highway kernels compute them, lane by lane
-// (common/portable_math_lanes-inl.h), over arrays at the SIMD level in use (common/simd.hpp):
-// for the tests that hold every level to the scalar functions' bits.
+// The float32 exp and atan2 of the Highway kernels (common/portable_math_lanes-inl.h) over arrays,
+// at the SIMD level in use (common/simd.hpp): for the tests that hold every level to the same
+// bits and measure the errors.
 #include <span>
 
 namespace forage::pmath {
 
-void exp_lanes(std::span<const double> x, std::span<double> out);
-void atan2_lanes(std::span<const double> y, std::span<const double> x, std::span<double> out);
+void expf_lanes(std::span<const float> x, std::span<float> out);
+void atan2f_lanes(std::span<const float> y, std::span<const float> x, std::span<float> out);
 
 }  // namespace forage::pmath

@@ -58,20 +58,21 @@ def main():
     for b in (a.old, a.new):
         if not os.access(b, os.X_OK):
             raise UserError(f"{b}: not an executable")
+    controllers = []  # (genome path, robots), every one checked before any trial runs
     for spec in a.controllers:
         path, _, robots = spec.rpartition(":")
         if not path or not robots.isdigit() or int(robots) < 1:
             raise UserError(f"{spec}: expected GENOME:ROBOTS with ROBOTS a positive count")
+        controllers.append((path, int(robots)))
     lines = [f"Percent collected, semi-clustered, {a.trials} trials a row, master seed {a.seed}: the "
              f"controllers of {a.at} under the old and the new build; the difference is paired "
              f"(the same environments), with its 95 % interval.", "",
              "| controller | robots | old | new | new - old [95 %] |", "|---|---|---|---|---|"]
     with tempfile.TemporaryDirectory() as folder:
-        for spec in a.controllers:
-            path, _, robots = spec.rpartition(":")
+        for path, robots in controllers:
             genome = genome_at(a.at, path, folder)
-            old = percents(a.old, genome, int(robots), a.trials, a.seed)
-            new = percents(a.new, genome, int(robots), a.trials, a.seed)
+            old = percents(a.old, genome, robots, a.trials, a.seed)
+            new = percents(a.new, genome, robots, a.trials, a.seed)
             (mo, so), (mn, sn) = mean_sd(old), mean_sd(new)
             dm, ds = mean_sd([n - o for n, o in zip(new, old)])
             half = Z95 * ds / math.sqrt(a.trials)

@@ -6,12 +6,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "arena/sensor_lanes.hpp"
 #include "arena/world.hpp"
 
 namespace forage::testing {
@@ -30,6 +32,22 @@ population_size = 16
 [world]
 duration_s = 90
 )";
+
+// A range sector's gap to the walls as SPEC 2 puts it, in double with libm: every wall along
+// the sector's ray nearest to its normal, by the angles themselves (the reference of the
+// sensor tests; the sensor itself finds the cosines without angles).
+inline double spec_wall_gap(const WorldConfig& c, const RobotPose& p, int sector) {
+  const double r = c.robot_radius_m, h = c.arena_half_m;
+  const double dist[4] = {h - p.position.x, h - p.position.y, h + p.position.x, h + p.position.y};
+  double gap = c.range_reach_m;
+  for (int w = 0; w < 4; ++w) {
+    const double normal_rel = wrap_angle(w * 0.5 * kPi - p.heading_rad);
+    const double phi =
+        std::max(0.0, std::abs(wrap_angle(normal_rel - kEyeOffsets[sector])) - 0.25 * kPi);
+    if (phi < 0.5 * kPi) gap = std::min(gap, std::max(0.0, dist[w] / std::cos(phi) - r));
+  }
+  return gap;
+}
 
 // A world with hand-placed seeds and robots.
 inline std::unique_ptr<World> scripted_world(const WorldConfig& config, std::vector<Vec2> seeds,

@@ -78,6 +78,10 @@ struct Golden {
 // agreed on every value those trials computed. Then by issue 18's cost target: motor-held
 // contacts negotiate for 4 passes, not 12, before a crowd keeps its start positions (the
 // 6-robot NeatFA and 30-robot CPFA and DDSA trials have wedges that took 5-12).
+// Then issue 19's sensor lanes: the light eyes in float32 lanes (a float32 step or two from the
+// double readings they replace) and the range sectors' walls in double lanes without a cosine
+// (a rounding apart) change the NeatFA trials alone; no other algorithm reads those sensors,
+// and every other hash is unchanged.
 constexpr Golden kGolden[] = {
     {"random", PhysicsKind::kinematic, PickupRules::equal, 6, 0x2405f0aa0165546aULL},
     {"random", PhysicsKind::box2d, PickupRules::equal, 6, 0xbc7eaa26e24bba34ULL},
@@ -85,8 +89,8 @@ constexpr Golden kGolden[] = {
     {"ddsa", PhysicsKind::box2d, PickupRules::equal, 6, 0xa5f4946e8d2351fbULL},
     {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x7aab5cb139c97751ULL},
     {"cpfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2c597ab2c3f5e75cULL},
-    {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0x4ea485c2716578e3ULL},
-    {"neatfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x2f7770af1968aa65ULL},
+    {"neatfa", PhysicsKind::kinematic, PickupRules::equal, 6, 0xed412676f08b5e8fULL},
+    {"neatfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x6558d83d8a5a24faULL},
     {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x45bcd1d65562e794ULL},
     {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x4d8a8b6f3cec1f96ULL},
     // Crowds: jams, where motor-held contacts take their fallback and cuts cascade.
@@ -111,7 +115,7 @@ TEST(Determinism, GoldenTrialHashes) {
   }
 }
 
-// The Highway kernels (the network's, the light eyes') at every SIMD level this CPU runs
+// The Highway kernels (the network's, the sensors') at every SIMD level this CPU runs
 // (AVX-512 down to plain C++) give the NeatFA trials' golden hashes: one binary, the same bits
 // on every x86-64 CPU.
 TEST(Determinism, NeatfaHashesAreTheSameAtEverySimdLevel) {

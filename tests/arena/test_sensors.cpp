@@ -8,7 +8,7 @@
 
 #include "common/rng.hpp"
 
-#include "arena/light_eyes.hpp"
+#include "arena/sensor_lanes.hpp"
 #include "arena/world.hpp"
 #include "tests/test_helpers.hpp"
 
@@ -192,30 +192,19 @@ float plain_sector_reading(double gap, double reach) {
   return static_cast<float>(gap < reach ? 1.0 - gap / reach : 0.0);
 }
 
-// The range sectors' view of the walls as plainly as the SPEC puts it: every wall within
-// reach along every sector's nearest ray, with its cosine. The sensor skips the cosines of
-// rays that cannot reach the wall; that must not change a bit.
+// The range sectors' view of the walls as plainly as the SPEC puts it: every wall along every
+// sector's nearest ray, with its cosine (testing::spec_wall_gap). The sensor finds the cosines
+// as the components of the sectors' edge rays, in double lanes: a reading at most one float32
+// step away (where the two roundings of a gap fall either side of a float).
 std::array<float, 4> plain_wall_sectors(const WorldConfig& c, const RobotPose& pose) {
-  const double r = c.robot_radius_m, reach = c.range_reach_m, h = c.arena_half_m;
-  const double dist[4] = {h - pose.position.x, h - pose.position.y, h + pose.position.x,
-                          h + pose.position.y};
   std::array<float, 4> out{};
   for (int s = 0; s < 4; ++s) {
-    double gap = reach;
-    for (int w = 0; w < 4; ++w) {
-      if (dist[w] - r >= reach) continue;
-      const double normal_rel = wrap_angle(w * 0.5 * kPi - pose.heading_rad);
-      const double phi =
-          std::max(0.0, std::abs(wrap_angle(normal_rel - kEyeOffsets[s])) - 0.25 * kPi);
-      if (phi >= 0.5 * kPi) continue;
-      gap = std::min(gap, std::max(0.0, dist[w] / pmath::cos(phi) - r));
-    }
-    out[s] = plain_sector_reading(gap, reach);
+    out[s] = plain_sector_reading(testing::spec_wall_gap(c, pose, s), c.range_reach_m);
   }
   return out;
 }
 
-TEST(Sensors, RangeSectorsSeeWallsAsThePlainRaysBitForBit) {
+TEST(Sensors, RangeSectorsSeeWallsAsThePlainRays) {
   const WorldConfig c;
   Rng rng(122);
   const double edge = c.arena_half_m - c.robot_radius_m;
@@ -229,7 +218,7 @@ TEST(Sensors, RangeSectorsSeeWallsAsThePlainRaysBitForBit) {
     const RobotObservation o = observe_robot(*w, 0, kSenseRange);
     const std::array<float, 4> want = plain_wall_sectors(c, pose);
     for (int s = 0; s < 4; ++s) {
-      EXPECT_EQ(o.inputs[kInRangeFront + s], want[s]) << n << " " << s;
+      EXPECT_NEAR(o.inputs[kInRangeFront + s], want[s], 6e-8) << n << " " << s;
       seen += want[s] > 0.0f;
     }
   }

@@ -715,7 +715,8 @@ TEST(ExperimentFiles, TheTenthScaleSpendsAtMostATenthOfThePapersEvaluations) {
 }
 
 // scripts/regenerate-results: every step listed in dependency order, a dry run prints the
-// commands without running any or writing its state file, an unknown step is one error line.
+// commands without running any or writing its state file (with --again whatever the committed
+// state says is done), an unknown step is one error line.
 TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
   const std::string script =
       std::string(FORAGE_SOURCE_DIR) + "/scripts/regenerate-results --forage " + FORAGE_BINARY;
@@ -726,19 +727,19 @@ TEST(Regeneration, StepsListInOrderAndADryRunTouchesNothing) {
   ASSERT_EQ(std::system((script + " --list > " + listed.string()).c_str()), 0);
   const std::string list = read_file(listed);
   const std::vector<std::string> order = {
-      "cpfa-sets",   "cpfa-behaviour", "levy",      "general-controller", "compare",
-      "experiment4", "fidelity",       "pictures",  "experiment3",        "experiment1",
-      "experiment2", "figures",        "benchmarks"};
+      "cpfa-sets",   "cpfa-behaviour", "levy",     "general-controller", "crowd",
+      "compare",     "experiment4",    "fidelity", "pictures",           "experiment3",
+      "experiment1", "experiment2",    "figures",  "benchmarks"};
   std::size_t at = 0;
   for (const std::string& step : order) {
     const std::size_t found = list.find(step, at);
     ASSERT_NE(found, std::string::npos) << step << " missing or out of order in\n" << list;
     at = found;
   }
-  ASSERT_EQ(
-      std::system(
-          (script + " --dry-run --only compare experiment1 figures > " + listed.string()).c_str()),
-      0);
+  ASSERT_EQ(std::system((script + " --dry-run --again --only compare experiment1 figures > " +
+                         listed.string())
+                            .c_str()),
+            0);
   const std::string dry = read_file(listed);
   EXPECT_NE(dry.find("results/claims.py --forage"), std::string::npos) << dry;
   EXPECT_NE(dry.find("compare --out results/compare"), std::string::npos) << dry;
