@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The methodology study's chosen variant (`common`) run again under the sensor lanes, against
 its committed runs: does evolution under the new arithmetic reach the same level?
 
@@ -9,40 +9,28 @@ Each run of `sensor-lanes/common-S` was made by
       --out results/neatfa/method/sensor-lanes/common-S -j 2
 and is compared with `runs/common-S` (the same config and seed, made before the sensor lanes).
 """
-import csv
 import os
 import statistics
-from itertools import combinations
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(os.path.dirname(HERE)))  # results/
+from method import exact_mann_whitney  # noqa: E402
+from script_support import FITNESS_PERCENT, read_csv  # noqa: E402
+
 SEEDS = range(1, 6)
 
 
 def unseen_score(run):
     """The champion's mean percent collected on the 20 environments no run saw."""
-    rows = list(csv.DictReader(open(os.path.join(run, "champion-eval.csv"))))
+    rows = read_csv(os.path.join(run, "champion-eval.csv"))
     return statistics.mean(float(r["percent_collected"]) for r in rows)
 
 
 def held_out_percent(run):
-    """The champion's held-out score, as fitness percent (fitness / 3 / 256 x 100)."""
-    last = list(csv.DictReader(open(os.path.join(run, "generations.csv"))))[-1]
-    return float(last["champion_held_out"]) / 3 / 256 * 100
-
-
-def mann_whitney_exact(x, y):
-    """U of x against y, and the exact two-sided p by enumerating every split of the pooled
-    scores (5 + 5 runs: 252 splits)."""
-    def u(a, b):
-        return sum((p > q) + 0.5 * (p == q) for p in a for q in b)
-    pooled, centre, observed = x + y, len(x) * len(y) / 2, u(x, y)
-    extreme = total = 0
-    for chosen in combinations(range(len(pooled)), len(x)):
-        a = [pooled[i] for i in chosen]
-        b = [pooled[i] for i in range(len(pooled)) if i not in chosen]
-        total += 1
-        extreme += abs(u(a, b) - centre) >= abs(observed - centre) - 1e-9
-    return observed, extreme / total
+    """The champion's held-out score, as fitness percent."""
+    last = read_csv(os.path.join(run, "generations.csv"))[-1]
+    return float(last["champion_held_out"]) * FITNESS_PERCENT
 
 
 def main():
@@ -66,7 +54,7 @@ def main():
               f"| {held_out_percent(after):.1f} % |")
     print(f"| mean ± sd | {statistics.mean(old):.1f} ± {statistics.stdev(old):.1f} % "
           f"| {statistics.mean(new):.1f} ± {statistics.stdev(new):.1f} % | | |")
-    u, p = mann_whitney_exact(new, old)
+    u, p = exact_mann_whitney(new, old)
     print(f"\nMann-Whitney U (sensor lanes against before) = {u:g}, exact two-sided p = {p:.3f}.")
 
 
