@@ -152,8 +152,13 @@ def report(study):
         else:
             lines.append(f"| {variant} | {WHAT[variant]} | 0 | | | | | |")
     lines += ["", *equal_budget(variants)]
-    if study["choice"]:
+    # choice.md is written from the finished study's tables: beside a partial one it would
+    # argue from numbers that are not there yet.
+    if study["choice"] and done == 5 * len(VARIANTS):
         lines += ["", study["choice"]]
+    elif study["choice"]:
+        lines += ["", "The chosen method's reasoning (`choice.md`) is added when every run has "
+                  "finished."]
     return "\n".join(lines)
 
 

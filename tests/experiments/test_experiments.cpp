@@ -420,8 +420,8 @@ bool evolve_quietly(const fs::path& config, int seed, const fs::path& out) {
 }
 
 // results/method.py over a study folder shaped like results/neatfa/method: three tiny runs
-// (two of the base variant, one dense) are counted, scored, compared at equal spend and drawn,
-// and the hand-written choice.md closes the report.
+// (two of the base variant, one dense) are counted, scored, compared at equal spend and drawn;
+// the hand-written choice.md closes the report only once all 35 runs have finished.
 TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
   const fs::path dir = scratch("method-" + std::to_string(::getpid()));
   fs::create_directories(dir / "configs");
@@ -444,12 +444,25 @@ TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
       << md;
   EXPECT_NE(md.find("| base | 2 | 2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| dense | 2 | 1 |"), std::string::npos) << md;
-  EXPECT_LT(md.find("| dense | 2 | 1 |"), md.find("The base, by test."));
+  EXPECT_EQ(md.find("The base, by test."), std::string::npos) << md;
+  EXPECT_NE(md.find("is added when every run has finished."), std::string::npos) << md;
   EXPECT_NE(
       md.find("| base | fresh environments, 3 trials, held-out selection, minimal start | 2 |"),
       std::string::npos)
       << md;
   EXPECT_TRUE(fs::exists(dir / "learning-curves.png"));
+  // Every run finished (copies of one): the choice closes the report.
+  for (const char* v :
+       {"base", "dense", "common", "fixed", "ten-trials", "no-held-out", "dense-common"}) {
+    for (int seed = 1; seed <= 5; ++seed) {
+      const fs::path run = dir / "runs" / fmt::format("{}-{}", v, seed);
+      if (!fs::exists(run)) fs::copy(dir / "runs" / "base-1", run);
+    }
+  }
+  ASSERT_EQ(std::system((script + dir.string() + " >/dev/null").c_str()), 0);
+  const std::string whole = read_file(dir / "method.md");
+  EXPECT_NE(whole.find("Finished runs: 35 of 35."), std::string::npos) << whole;
+  EXPECT_LT(whole.find("| dense-common | 2 | 5 |"), whole.find("The base, by test.")) << whole;
   // Bad input: a folder without runs is one error line, status 2.
   EXPECT_EQ(
       WEXITSTATUS(std::system((script + (dir / "configs").string() + " 2>/dev/null").c_str())), 2);

@@ -2,12 +2,13 @@
 """The methodology study's chosen variant (`common`) run again under the sensor lanes, against
 its committed runs: does evolution under the new arithmetic reach the same level?
 
-    results/neatfa/method/sensor_lanes_check.py > results/neatfa/method/sensor-lanes/check.md
+    results/neatfa/method/sensor_lanes_check.py > results/neatfa/method/sensor-lanes-check.md
 
-Each run of `sensor-lanes/common-S` was made by
+Each run of `runs/common-S` (the study's runs of the variant since the sensor lanes) was made by
     forage evolve neatfa --config results/neatfa/method/configs/common.toml --seed S \\
-      --out results/neatfa/method/sensor-lanes/common-S -j 2
-and is compared with `runs/common-S` (the same config and seed, made before the sensor lanes).
+      --out results/neatfa/method/runs/common-S -j 2
+and is compared with `a29e736/runs/common-S` (the same config and seed, made before the sensor
+lanes).
 """
 import os
 import statistics
@@ -39,15 +40,15 @@ def main():
     print("Made by `results/neatfa/method/sensor_lanes_check.py` (its docstring has the runs' "
           "commands). The `common` variant of `method.md` (6 robots, semi-clustered, 60 x 60 "
           "generations, common environments, held-out selection), seeds 1-5, under the sensor "
-          "lanes (`sensor-lanes/common-S`) and before them (`runs/common-S`, the same config "
+          "lanes (`runs/common-S`) and before them (`a29e736/runs/common-S`, the same config "
           "and seeds). Unseen score: the champion's percent collected on 20 environments that "
           "neither training nor selection saw.\n")
     print("| seed | unseen score, before | unseen score, sensor lanes "
           "| held-out fitness %, before | held-out fitness %, sensor lanes |")
     print("|---|---|---|---|---|")
     for seed in SEEDS:
-        before = os.path.join(HERE, "runs", f"common-{seed}")
-        after = os.path.join(HERE, "sensor-lanes", f"common-{seed}")
+        before = os.path.join(HERE, "a29e736", "runs", f"common-{seed}")
+        after = os.path.join(HERE, "runs", f"common-{seed}")
         old.append(unseen_score(before))
         new.append(unseen_score(after))
         print(f"| {seed} | {old[-1]:.1f} % | {new[-1]:.1f} % | {held_out_percent(before):.1f} % "
