@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""The methodology study's chosen variant (`common`) run again under the sensor lanes, against
-its committed runs: does evolution under the new arithmetic reach the same level?
+"""The methodology study run again under the sensor lanes, against its runs before them: does
+evolution under the new arithmetic reach the same level? First the chosen variant (`common`)
+seed by seed, then every variant's finished runs.
 
     results/neatfa/method/sensor_lanes_check.py > results/neatfa/method/sensor-lanes-check.md
 
@@ -8,7 +9,7 @@ Each run of `runs/common-S` (the study's runs of the variant since the sensor la
     forage evolve neatfa --config results/neatfa/method/configs/common.toml --seed S \\
       --out results/neatfa/method/runs/common-S -j 2
 and is compared with `a29e736/runs/common-S` (the same config and seed, made before the sensor
-lanes).
+lanes); the other variants' runs come from `run.sh`, likewise beside `a29e736/runs/`.
 """
 import os
 import statistics
@@ -16,7 +17,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(os.path.dirname(HERE)))  # results/
-from method import exact_mann_whitney  # noqa: E402
+from method import VARIANTS, exact_mann_whitney  # noqa: E402
 from script_support import FITNESS_PERCENT, read_csv  # noqa: E402
 
 SEEDS = range(1, 6)
@@ -28,6 +29,18 @@ def unseen_score(run):
     return statistics.mean(float(r["percent_collected"]) for r in rows)
 
 
+def finished_scores(runs_dir, variant):
+    """The unseen scores of the variant's finished runs (champion-eval.csv written), by seed."""
+    runs = [os.path.join(runs_dir, f"{variant}-{seed}") for seed in SEEDS]
+    return [unseen_score(r) for r in runs if os.path.exists(os.path.join(r, "champion-eval.csv"))]
+
+
+def mean_sd(scores):
+    if len(scores) < 2:
+        return "".join(f"{x:.1f} %" for x in scores)
+    return f"{statistics.mean(scores):.1f} ± {statistics.stdev(scores):.1f} %"
+
+
 def held_out_percent(run):
     """The champion's held-out score, as fitness percent."""
     last = read_csv(os.path.join(run, "generations.csv"))[-1]
@@ -36,7 +49,7 @@ def held_out_percent(run):
 
 def main():
     old, new = [], []
-    print("# The chosen method under the sensor lanes\n")
+    print("# The methodology study under the sensor lanes\n")
     print("Made by `results/neatfa/method/sensor_lanes_check.py` (its docstring has the runs' "
           "commands). The `common` variant of `method.md` (6 robots, semi-clustered, 60 x 60 "
           "generations, common environments, held-out selection), seeds 1-5, under the sensor "
@@ -57,6 +70,17 @@ def main():
           f"| {statistics.mean(new):.1f} ± {statistics.stdev(new):.1f} % | | |")
     u, p = exact_mann_whitney(new, old)
     print(f"\nMann-Whitney U (sensor lanes against before) = {u:g}, exact two-sided p = {p:.3f}.")
+    print("\n## Every variant\n")
+    print("Unseen score, mean ± sd over the finished runs (seeds 1-5 each). p: exact two-sided "
+          "Mann-Whitney U of the runs under the sensor lanes against those before them.\n")
+    print("| variant | runs before | score before | runs, sensor lanes | score, sensor lanes | p |")
+    print("|---|---|---|---|---|---|")
+    for variant in VARIANTS:
+        before = finished_scores(os.path.join(HERE, "a29e736", "runs"), variant)
+        after = finished_scores(os.path.join(HERE, "runs"), variant)
+        p = f"{exact_mann_whitney(after, before)[1]:.3f}" if len(after) > 1 and before else ""
+        print(f"| {variant} | {len(before)} | {mean_sd(before)} | {len(after)} | {mean_sd(after)} "
+              f"| {p} |")
 
 
 if __name__ == "__main__":
