@@ -419,14 +419,17 @@ bool evolve_quietly(const fs::path& config, int seed, const fs::path& out) {
   return std::system(run.c_str()) == 0;
 }
 
+// The methodology study's variants (results/method.py's VARIANTS).
+constexpr const char* kStudyVariants[] = {"base",       "dense",       "common",      "fixed",
+                                          "ten-trials", "no-held-out", "dense-common"};
+
 // results/method.py over a study folder shaped like results/neatfa/method: three tiny runs
 // (two of the base variant, one dense) are counted, scored, compared at equal spend and drawn;
 // the hand-written choice.md closes the report only once all 35 runs have finished.
 TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
   const fs::path dir = scratch("method-" + std::to_string(::getpid()));
   fs::create_directories(dir / "configs");
-  for (const char* v :
-       {"base", "dense", "common", "fixed", "ten-trials", "no-held-out", "dense-common"}) {
+  for (const char* v : kStudyVariants) {
     write_file_atomically(dir / "configs" / (std::string(v) + ".toml"), kTinyEvolution);
   }
   write_file_atomically(dir / "choice.md", "## The chosen method\n\nThe base, by test.\n");
@@ -452,8 +455,7 @@ TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
       << md;
   EXPECT_TRUE(fs::exists(dir / "learning-curves.png"));
   // Every run finished (copies of one): the choice closes the report.
-  for (const char* v :
-       {"base", "dense", "common", "fixed", "ten-trials", "no-held-out", "dense-common"}) {
+  for (const char* v : kStudyVariants) {
     for (int seed = 1; seed <= 5; ++seed) {
       const fs::path run = dir / "runs" / fmt::format("{}-{}", v, seed);
       if (!fs::exists(run)) fs::copy(dir / "runs" / "base-1", run);
