@@ -72,15 +72,25 @@ def main():
     print(f"\nMann-Whitney U (sensor lanes against before) = {u:g}, exact two-sided p = {p:.3f}.")
     print("\n## Every variant\n")
     print("Unseen score, mean ± sd over the finished runs (seeds 1-5 each). p: exact two-sided "
-          "Mann-Whitney U of the runs under the sensor lanes against those before them.\n")
-    print("| variant | runs before | score before | runs, sensor lanes | score, sensor lanes | p |")
-    print("|---|---|---|---|---|---|")
+          "Mann-Whitney U of the runs under the sensor lanes against those before them. Both "
+          "studies pooled: each variant's runs of both codes together (the arithmetic moves "
+          "runs by less than they differ from one another), and p against the base's pooled "
+          "runs.\n")
+    print("| variant | runs before | score before | runs, sensor lanes | score, sensor lanes | p "
+          "| both pooled | pooled p vs base |")
+    print("|---|---|---|---|---|---|---|---|")
+    pooled_base = None
     for variant in VARIANTS:
         before = finished_scores(os.path.join(HERE, "a29e736", "runs"), variant)
         after = finished_scores(os.path.join(HERE, "runs"), variant)
         p = f"{exact_mann_whitney(after, before)[1]:.3f}" if len(after) > 1 and before else ""
+        pooled = before + after
+        if variant == "base":
+            pooled_base = pooled
+        p_base = "" if variant == "base" or len(pooled) < 2 else \
+            f"{exact_mann_whitney(pooled, pooled_base)[1]:.3f}"
         print(f"| {variant} | {len(before)} | {mean_sd(before)} | {len(after)} | {mean_sd(after)} "
-              f"| {p} |")
+              f"| {p} | {mean_sd(pooled)} | {p_base} |")
 
 
 if __name__ == "__main__":
