@@ -54,6 +54,18 @@ def settings_of(path):
         raise UserError(f"{path}: no [evolution] trials or [neat] population_size ({e})")
 
 
+def champion_scores(run):
+    """A finished run's champion on the unseen environments (champion-eval.csv): its mean
+    percent collected (the run's score) and mean fitness percent; None if the run has not
+    finished."""
+    evaluation = os.path.join(run, "champion-eval.csv")
+    if not os.path.exists(evaluation):
+        return None
+    evaluated = read_csv(evaluation)
+    return (statistics.mean(float(r["percent_collected"]) for r in evaluated),
+            statistics.mean(float(r["fitness_percent"]) for r in evaluated))
+
+
 def read(directory):
     runs_dir = os.path.join(directory, "runs")
     if not os.path.isdir(runs_dir):
@@ -71,12 +83,7 @@ def read(directory):
             if not os.path.exists(generations):
                 continue
             history = read_csv(generations)
-            evaluation = os.path.join(run, "champion-eval.csv")
-            score = unseen = None
-            if os.path.exists(evaluation):
-                evaluated = read_csv(evaluation)
-                score = statistics.mean(float(r["percent_collected"]) for r in evaluated)
-                unseen = statistics.mean(float(r["fitness_percent"]) for r in evaluated)
+            score, unseen = champion_scores(run) or (None, None)
             timing = read_csv(os.path.join(run, "timing.csv"))
             runs.append({"seed": seed, "history": history, "score": score, "unseen": unseen,
                          "seconds": float(timing[-1]["wall_seconds"]) if timing else 0.0})

@@ -17,7 +17,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(os.path.dirname(HERE)))  # results/
-from method import VARIANTS, exact_mann_whitney  # noqa: E402
+from method import VARIANTS, champion_scores, exact_mann_whitney  # noqa: E402
 from script_support import FITNESS_PERCENT, read_csv  # noqa: E402
 
 SEEDS = range(1, 6)
@@ -25,14 +25,13 @@ SEEDS = range(1, 6)
 
 def unseen_score(run):
     """The champion's mean percent collected on the 20 environments no run saw."""
-    rows = read_csv(os.path.join(run, "champion-eval.csv"))
-    return statistics.mean(float(r["percent_collected"]) for r in rows)
+    return champion_scores(run)[0]
 
 
 def finished_scores(runs_dir, variant):
-    """The unseen scores of the variant's finished runs (champion-eval.csv written), by seed."""
-    runs = [os.path.join(runs_dir, f"{variant}-{seed}") for seed in SEEDS]
-    return [unseen_score(r) for r in runs if os.path.exists(os.path.join(r, "champion-eval.csv"))]
+    """The unseen scores of the variant's finished runs, by seed."""
+    scores = (champion_scores(os.path.join(runs_dir, f"{variant}-{seed}")) for seed in SEEDS)
+    return [s[0] for s in scores if s]
 
 
 def mean_sd(scores):
@@ -66,8 +65,7 @@ def main():
         new.append(unseen_score(after))
         print(f"| {seed} | {old[-1]:.1f} % | {new[-1]:.1f} % | {held_out_percent(before):.1f} % "
               f"| {held_out_percent(after):.1f} % |")
-    print(f"| mean ± sd | {statistics.mean(old):.1f} ± {statistics.stdev(old):.1f} % "
-          f"| {statistics.mean(new):.1f} ± {statistics.stdev(new):.1f} % | | |")
+    print(f"| mean ± sd | {mean_sd(old)} | {mean_sd(new)} | | |")
     u, p = exact_mann_whitney(new, old)
     print(f"\nMann-Whitney U (sensor lanes against before) = {u:g}, exact two-sided p = {p:.3f}.")
     print("\n## Every variant\n")
