@@ -9,9 +9,11 @@ generations.csv and champion-eval.csv to results/neatfa/general/, and writes sel
 What evaluates the general controller afterwards (compare, experiments 4-5) uses its own
 environments again, so the reported numbers are not the ones it was picked on. The same
 validation at a large swarm (--large, 30 robots) is reported beside it and not used in the
-choice: it shows whether a run's champion keeps working in a crowd it never met.
+choice: it shows whether a run's champion keeps working in a crowd it never met. --no-choice
+scores and reports the runs only, copying nothing: to compare configurations on the same
+validation (results/neatfa/method/general/).
 
-    results/neatfa/select_general.py [--forage PATH] [--general DIR] [--large N]
+    results/neatfa/select_general.py [--forage PATH] [--general DIR] [--large N] [--no-choice]
 """
 import argparse
 import os
@@ -59,6 +61,7 @@ def main():
     p.add_argument("--forage", default="build/release/experiments/forage")
     p.add_argument("--general", default="results/neatfa/general")
     p.add_argument("--large", type=int, default=30, help="the large swarm reported (not chosen on)")
+    p.add_argument("--no-choice", action="store_true", help="report the runs only, copy nothing")
     a = p.parse_args()
     if a.large < 1:
         raise UserError(f"--large: expected at least 1 robot, got {a.large}")
@@ -76,20 +79,25 @@ def main():
         scores[r] = [validate(a.forage, genome, robots, d) for d in distributions]
         large[r] = [validate(a.forage, genome, a.large, d) for d in distributions]
     best = max(finished, key=lambda r: statistics.mean(scores[r]))
-    for f in COPIED:
-        shutil.copyfile(os.path.join(runs_dir, best, f), os.path.join(general, f))
-    lines = ["# The general controller: the best of its runs", "",
+    if a.no_choice:
+        title, mark, outcome = "Runs of a general controller's configuration", "best", \
+            "The best mean is marked; no controller is chosen (`--no-choice`)."
+    else:
+        for f in COPIED:
+            shutil.copyfile(os.path.join(runs_dir, best, f), os.path.join(general, f))
+        title, mark, outcome = "The general controller: the best of its runs", "chosen", \
+            f"The best mean is the committed controller (`{a.general}/champion.json`)."
+    lines = [f"# {title}", "",
              f"Made by `results/neatfa/select_general.py`. Each run: `forage evolve neatfa "
              f"--config {a.general}/config.toml --seed S --out {a.general}/runs/seed-S`. "
              f"Validation: {robots} robots, {VALIDATION_TRIALS} trials a distribution, master "
              f"seed {VALIDATION_SEED} (no run trained or selected on it); percent collected. "
-             f"The best mean is the committed controller (`{a.general}/champion.json`).", "",
+             + outcome, "",
              "| run | own held-out score (fitness %) | " +
              " | ".join(f"validation: {d}" for d in distributions) + " | mean |",
              "|---|---|" + "---|" * len(distributions) + "---|"]
     for r in finished:
-        mark = " (chosen)" if r == best else ""
-        lines.append(f"| {r}{mark} | {held_out(os.path.join(runs_dir, r)):.1f} | " +
+        lines.append(f"| {r}{f' ({mark})' if r == best else ''} | {held_out(os.path.join(runs_dir, r)):.1f} | " +
                      " | ".join(f"{s:.1f}" for s in scores[r]) +
                      f" | {statistics.mean(scores[r]):.1f} |")
     lines += ["", f"The same validation at {a.large} robots, reported and not used in the choice "

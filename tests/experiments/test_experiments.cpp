@@ -473,7 +473,7 @@ TEST(BeyondThePaper, MethodStudyReportCountsFinishedRunsAndDrawsTheCurves) {
 
 // results/neatfa/select_general.py: of the finished runs in general/runs/seed-S, the one whose
 // champion scores best on the validation set becomes general/champion.json; an unfinished run
-// is listed and skipped; no finished run is one error line.
+// is listed and skipped; no finished run is one error line; --no-choice only reports.
 TEST(BeyondThePaper, SelectGeneralCopiesTheBestRunOnTheValidationSet) {
   const fs::path dir = scratch("select-general-" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -509,6 +509,13 @@ TEST(BeyondThePaper, SelectGeneralCopiesTheBestRunOnTheValidationSet) {
   for (const char* run : {"seed-1", "seed-2"}) {
     EXPECT_NE(md.find(std::string("| ") + run + " | ", large), std::string::npos) << md;
   }
+  // --no-choice reports the same runs and copies nothing.
+  fs::remove(dir / "champion.json");
+  ASSERT_EQ(std::system((select + " --no-choice >/dev/null").c_str()), 0);
+  const std::string report = read_file(dir / "selection.md");
+  EXPECT_FALSE(fs::exists(dir / "champion.json"));
+  EXPECT_EQ(report.find(" (chosen) |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| " + winner + " (best) |"), std::string::npos) << report;
   fs::remove_all(dir);
 }
 
