@@ -24,6 +24,11 @@ class Box2dEngine final : public PhysicsEngine {
         wall_(static_cast<float>(c.arena_half_m - c.robot_radius_m)),
         velocity_iterations_(c.box2d_velocity_iterations),
         position_iterations_(c.box2d_position_iterations) {
+    // No time-of-impact pass: a robot moves at most 1.6 cm a tick against its 8.5 cm radius,
+    // so nothing can tunnel, and the pass was 4 % of a 30-robot step. It could change a step
+    // only where a body would sink over 4 mm into a wall within it (the clamp below removes the
+    // sinking between steps); no golden hash and no committed result changed without it.
+    world_.SetContinuousPhysics(false);
     b2BodyDef wall_def;
     b2Body* walls = world_.CreateBody(&wall_def);
     const float h = static_cast<float>(c.arena_half_m);
@@ -66,13 +71,15 @@ class Box2dEngine final : public PhysicsEngine {
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
             const NeighbourLists& /*near: Box2D has its own broad phase*/) override {
+    // The control bodies are not moved onto their robots: a friction joint whose anchors sit at
+    // both bodies' centres acts on their velocities alone (its lever arms are zero wherever the
+    // bodies are), and a control body touches nothing. Placing them cost a sine and cosine each.
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       // The velocity that carries the body along the chord of this tick's arc, so that free
       // motion matches the exact differential-drive path at every tick.
       const RobotPose free = drive(poses[i], wheels[i], separation_, dt_);
       const Vec2 chord = (1.0 / dt_) * (free.position - poses[i].position);
       const double omega = (wheels[i].right_mps - wheels[i].left_mps) / separation_;
-      controls_[i]->SetTransform(bodies_[i]->GetPosition(), bodies_[i]->GetAngle());
       controls_[i]->SetLinearVelocity(
           b2Vec2(static_cast<float>(chord.x), static_cast<float>(chord.y)));
       controls_[i]->SetAngularVelocity(static_cast<float>(omega));
