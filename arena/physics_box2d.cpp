@@ -5,6 +5,7 @@
 // (along the chord of the exact differential-drive arc, and the turn rate), and the joint pulls
 // the robot toward it with at most the motors' force. A stopped robot's control body stands
 // still, so the joint holds it against a push up to that force: robots cannot shove each other.
+#include <box2d/b2_timer.h>
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -119,3 +120,16 @@ std::unique_ptr<PhysicsEngine> make_box2d_engine(const WorldConfig& config,
 }
 
 }  // namespace forage
+
+// Box2D 2.4 times every step and every island with gettimeofday, for a profile (b2World::
+// GetProfile) that forage never reads: a third of a 6-robot Box2D step, 8 % of a 30-robot one.
+// The library has no switch for it, so the executable defines b2Timer's three functions itself
+// and the dynamic linker binds Box2D's calls to these (an executable's definitions come before a
+// shared library's); the profile then reads zero, and nothing else changes. They are in this
+// file because it is always linked with the engine (a file of their own in the static library
+// would never be pulled in). Tested by Box2dEngine.StepTimersAreOff.
+b2Timer::b2Timer() {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const {
+  return 0.0f;
+}

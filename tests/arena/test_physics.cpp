@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+
+#include <chrono>
 #include <cmath>
 
 #include "arena/world.hpp"
@@ -109,6 +112,23 @@ TEST_P(BothEngines, RobotsNeverOverlapBeyondASmallTolerance) {
 INSTANTIATE_TEST_SUITE_P(Engines, BothEngines,
                          ::testing::Values(PhysicsKind::kinematic, PhysicsKind::box2d),
                          [](const auto& info) { return std::string(physics_name(info.param)); });
+
+// physics_box2d.cpp replaces Box2D's step timers (gettimeofday for a profile nobody reads) with
+// functions that do nothing: a timer reads zero however long it runs. If the dynamic linker
+// stopped binding Box2D's calls to them, this would read about 2 ms.
+TEST(Box2dEngine, StepTimersAreOff) {
+  const b2Timer timer;
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2)) {
+  }
+  EXPECT_EQ(timer.GetMilliseconds(), 0.0f);
+  b2World world(b2Vec2(0.0f, 0.0f));
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  world.CreateBody(&def)->SetLinearVelocity(b2Vec2(1.0f, 0.0f));
+  world.Step(1.0f / 16, 6, 2);
+  EXPECT_EQ(world.GetProfile().step, 0.0f);
+}
 
 TEST(Kinematic, DriveIsExactForAQuarterCircle) {
   // Wheels 0 and 0.14: v = 0.07, omega = 1 rad/s, radius 0.07 m.
