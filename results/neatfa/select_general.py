@@ -97,7 +97,8 @@ def main():
              " | ".join(f"validation: {d}" for d in distributions) + " | mean |",
              "|---|---|" + "---|" * len(distributions) + "---|"]
     for r in finished:
-        lines.append(f"| {r}{f' ({mark})' if r == best else ''} | {held_out(os.path.join(runs_dir, r)):.1f} | " +
+        label = f"{r} ({mark})" if r == best else r
+        lines.append(f"| {label} | {held_out(os.path.join(runs_dir, r)):.1f} | " +
                      " | ".join(f"{s:.1f}" for s in scores[r]) +
                      f" | {statistics.mean(scores[r]):.1f} |")
     lines += ["", f"The same validation at {a.large} robots, reported and not used in the choice "
