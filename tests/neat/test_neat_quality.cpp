@@ -5,12 +5,13 @@
 // off, a worse default) fails here the day it lands; one that makes it better should lower the
 // ceiling.
 //
-// The figures are exact for a given build: the network computes in float with the CPU's SIMD
-// width (-march=native), so a CPU with other vector units rounds differently and every run
-// takes another course (this is what moved `forage neat xor --seed 1` from 4,525 to 5,664
-// evaluations when the default build became native). The XOR set is large enough (a standard
-// error of about 4% of its mean) to stay under its ceiling on such a build; the double-pole
-// set is smaller for time (about 13%), so there re-measure before trusting its ceiling.
+// The figures are the same on every x86-64 CPU: the network's kernel computes the same bits at
+// every SIMD level, and the cart's physics uses the portable sine and cosine
+// (docs/reproducibility.md). Any change to that arithmetic sends every run another course (a
+// change of the network's rounding once moved `forage neat xor --seed 1` from 4,525 to 5,664
+// evaluations). The XOR set is large enough (a standard error of about 4% of its mean) to stay
+// under its ceiling through such a change; the double-pole set is smaller for time (about 13%),
+// so after one re-measure before trusting its ceiling.
 #include <gtest/gtest.h>
 
 #include "algorithms/neatfa/neat/tasks/benchmark.hpp"
@@ -29,10 +30,10 @@ TEST(NeatQuality, XorEvaluationsStayUnderTheCeiling) {
 }
 
 TEST(NeatQuality, DoublePoleEvaluationsStayUnderTheCeiling) {
-  // Measured: 4,535 mean evaluations over these 40 runs (the paper: 3,600; seeds 2-4 give
-  // 3,884, 4,274 and 4,516; with Eigen's tanh instead of the portable exp, 3,579). The ceiling
-  // is 15% up: a change that only reroutes the random stream moves a set this small by about
-  // 13%.
+  // Measured: 4,736 mean evaluations over these 40 runs (the paper: 3,600; seeds 2-4 give
+  // 3,627, 3,984 and 5,102; with libm's sine and cosine in the cart, 4,535, and seeds 2-4
+  // 3,884, 4,274 and 4,516). The ceiling is 10% up: a change that only reroutes the random
+  // stream moves a set this small by about 13%.
   const Config c = pole_config();
   const BenchmarkSummary s = run_benchmark(c, pole_task(c, PoleSettings{}), 40, 200, 1, 2);
   EXPECT_EQ(s.failures, 0);

@@ -100,6 +100,21 @@ TEST(NeatTasks, CartFollowsWielandsEquationsUnderRk4) {
   EXPECT_TRUE(pushed_back.failed());  // the short pole is past 36 degrees
 }
 
+// The cart's physics takes its sines and cosines from common/portable_math.hpp, so a
+// trajectory is the same bits on every CPU (libm's differ between glibc's SSE2 and FMA
+// variants). Pinned here; scripts/cross-cpu-check also runs this on an emulated SSE2-only CPU.
+TEST(NeatTasks, CartTrajectoryIsPinnedBitForBit) {
+  CartPole cart({0.1, -0.2, 0.05, 0.1, -0.03, 0.2}, 2);
+  for (int i = 0; i < 300; ++i) cart.act(i % 3 == 0 ? 9.0 : -4.5);
+  const CartPole::State want = {-0x1.15affee7b66c8p-1, -0x1.36086a9f64201p-2,
+                                -0x1.f384ece95088fp+0, -0x1.9b5534049dc2ap+2,
+                                -0x1.3b25050dcb1c3p+2, -0x1.960d760e61f76p+0};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(cart.state()[i], want[i])
+        << "state[" << i << "] = " << std::hexfloat << cart.state()[i];
+  }
+}
+
 TEST(NeatTasks, GruauFitnessRewardsACalmCart) {
   EXPECT_DOUBLE_EQ(gruau_fitness(std::vector<double>(50, 1.0)), 0.1 * 0.05);  // t < 100: f1 only
   std::vector<double> jiggle(1000, 9.0);

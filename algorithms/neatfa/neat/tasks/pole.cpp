@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/portable_math.hpp"
+
 namespace forage::neat::tasks {
 namespace {
 
@@ -39,11 +41,15 @@ CartPole::State CartPole::derivatives(const State& s, double force) const {
   for (int p = 0; p < 2; ++p) {
     const double theta = s[2 + 2 * p], omega = s[3 + 2 * p];
     const double ml = kHalfLength[p] * kPoleMass[p];
-    cos_t[p] = std::cos(theta);
-    g_sin_t[p] = kGravity * std::sin(theta);
+    // The portable sine and cosine: libm's differ between CPUs (glibc's FMA variants), and a
+    // benchmark's figures should not. The poles stay within 36 degrees while a run counts, so
+    // mostly below 0.5 rad, where the shortcut gives sincos's bits without its reduction.
+    const pmath::SinCos sc = pmath::sincos_for_small_angles(theta);
+    cos_t[p] = sc.cos;
+    g_sin_t[p] = kGravity * sc.sin;
     friction[p] = kHingeFriction * omega / ml;
-    f_sum += ml * omega * omega * std::sin(theta) +
-             0.75 * kPoleMass[p] * cos_t[p] * (friction[p] + g_sin_t[p]);
+    f_sum +=
+        ml * omega * omega * sc.sin + 0.75 * kPoleMass[p] * cos_t[p] * (friction[p] + g_sin_t[p]);
     m_sum += kPoleMass[p] * (1.0 - 0.75 * cos_t[p] * cos_t[p]);
   }
   State d;
