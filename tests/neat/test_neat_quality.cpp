@@ -11,7 +11,7 @@
 // change of the network's rounding once moved `forage neat xor --seed 1` from 4,525 to 5,664
 // evaluations). The XOR set is large enough (a standard error of about 4% of its mean) to stay
 // under its ceiling through such a change; the double-pole set is smaller for time (about 13%),
-// so after one re-measure before trusting its ceiling.
+// so after such a change re-measure it before trusting its ceiling.
 #include <gtest/gtest.h>
 
 #include "algorithms/neatfa/neat/tasks/benchmark.hpp"
