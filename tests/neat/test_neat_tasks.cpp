@@ -102,7 +102,8 @@ TEST(NeatTasks, CartFollowsWielandsEquationsUnderRk4) {
 
 // The cart's physics takes its sines and cosines from common/portable_math.hpp, so a
 // trajectory is the same bits on every CPU (libm's differ between glibc's SSE2 and FMA
-// variants). Pinned here; scripts/cross-cpu-check also runs this on an emulated SSE2-only CPU.
+// variants). Pinned here; scripts/cross-cpu-check also runs this on emulated SSE2-only and
+// AVX2 CPUs.
 TEST(NeatTasks, CartTrajectoryIsPinnedBitForBit) {
   CartPole cart({0.1, -0.2, 0.05, 0.1, -0.03, 0.2}, 2);
   for (int i = 0; i < 300; ++i) cart.act(i % 3 == 0 ? 9.0 : -4.5);
