@@ -26,7 +26,8 @@ class ThreadBackend final : public EvaluationBackend {
  public:
   explicit ThreadBackend(int threads) : threads_(threads < 1 ? 1 : threads) {}
 
-  std::vector<std::string> run(const Job& job, std::span<const std::string> payloads) override {
+  std::vector<std::string> run_distinct(const Job& job,
+                                        std::span<const std::string> payloads) override {
     cache_.use(job);
     const JobRunner& runner = cache_.runner();
     std::vector<std::string> results(payloads.size());
@@ -46,6 +47,43 @@ class ThreadBackend final : public EvaluationBackend {
 };
 
 }  // namespace
+
+std::vector<std::string> EvaluationBackend::run(const Job& job,
+                                                std::span<const std::string> payloads) {
+  if (job.kind != job_kind_ || job.context != job_context_) {
+    answers_.clear();
+    job_kind_ = job.kind;
+    job_context_ = job.context;
+  }
+  const long call = ++calls_;
+  // The payloads not answered before, each once, in the order they first appear.
+  std::unordered_map<std::string_view, std::size_t> fresh_index;
+  for (const std::string& p : payloads) {
+    if (!answers_.contains(p)) fresh_index.try_emplace(p, fresh_index.size());
+  }
+  std::vector<std::string> fresh_results;
+  if (fresh_index.size() == payloads.size()) {
+    fresh_results = run_distinct(job, payloads);  // no repeats, as in most calls
+  } else if (!fresh_index.empty()) {
+    std::vector<std::string> fresh(fresh_index.size());
+    for (const auto& [p, k] : fresh_index) fresh[k] = p;
+    fresh_results = run_distinct(job, fresh);
+  }
+  std::vector<std::string> results;
+  results.reserve(payloads.size());
+  for (const std::string& p : payloads) {
+    auto it = answers_.find(p);
+    if (it == answers_.end()) {
+      it = answers_.emplace(p, Answer{std::move(fresh_results[fresh_index.at(p)]), call}).first;
+    } else {
+      repeats_answered_ += 1;
+      it->second.call = call;
+    }
+    results.push_back(it->second.result);
+  }
+  std::erase_if(answers_, [&](const auto& a) { return a.second.call <= call - kRememberedCalls; });
+  return results;
+}
 
 void register_job_kind(const std::string& kind, JobRunnerFactory factory) {
   std::lock_guard lock(registry_mutex());

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 namespace forage {
@@ -44,12 +45,36 @@ class JobRunnerCache {
 class EvaluationBackend {
  public:
   virtual ~EvaluationBackend() = default;
-  // results[i] = runner(payloads[i]); the order of evaluation is the backend's business.
-  virtual std::vector<std::string> run(const Job& job, std::span<const std::string> payloads) = 0;
+  // results[i] = runner(payloads[i]). Runners are pure, so a payload asked for again gets the
+  // answer it had: a repeat within the call (a genome cloned into the population, on its
+  // generation's common environments) runs once, and so does one from the last kRememberedCalls
+  // calls of the same job (an elite back on fixed environments, a champion on the held-out ones).
+  std::vector<std::string> run(const Job& job, std::span<const std::string> payloads);
   virtual std::string describe() const = 0;
   // Payloads evaluated at once: this process's threads, or every rank's under MPI (callers
   // may size batches by it).
   virtual int threads() const = 0;
+  // Payloads answered without running, since this backend was made.
+  long repeats_answered() const { return repeats_answered_; }
+
+  // Two generations of a NeatFA evolution (its population, then its champion candidates).
+  static constexpr int kRememberedCalls = 4;
+
+ protected:
+  // run() of distinct payloads, none of them remembered; the order of evaluation is the
+  // backend's business.
+  virtual std::vector<std::string> run_distinct(const Job& job,
+                                                std::span<const std::string> payloads) = 0;
+
+ private:
+  struct Answer {
+    std::string result;
+    long call;  // the last call that asked for it
+  };
+  std::string job_kind_, job_context_;
+  std::unordered_map<std::string, Answer> answers_;  // the job's, from its last calls
+  long calls_ = 0;
+  long repeats_answered_ = 0;
 };
 
 // threads == 1: serial, in this thread. Otherwise a pool of `threads` threads.

@@ -182,7 +182,8 @@ class MpiBackend final : public EvaluationBackend {
     total_threads_ += threads_;
   }
 
-  std::vector<std::string> run(const Job& job, std::span<const std::string> payloads) override {
+  std::vector<std::string> run_distinct(const Job& job,
+                                        std::span<const std::string> payloads) override {
     // After a failure, answers to the abandoned round may still arrive: refuse to go on.
     if (broken_) throw std::logic_error("mpi backend used after a failed evaluation");
     if (cache_.use(job)) ++job_serial_;

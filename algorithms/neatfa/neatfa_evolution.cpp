@@ -41,8 +41,12 @@ std::vector<std::vector<TrialResult>> run_genomes(EvaluationBackend& backend, co
   std::vector<std::string> payloads;
   payloads.reserve(genomes.size());
   for (std::size_t i = 0; i < genomes.size(); ++i) {
+    // The id plays no part in a genome's trials: sent as 0, so that a clone's payload is its
+    // original's, which the backend answers once.
+    json genome = neat::genome_to_json(*genomes[i]);
+    genome["id"] = 0;
     TrialsRequest request{"neatfa",
-                          {{"genome_json", neat::genome_to_json(*genomes[i]).dump()},
+                          {{"genome_json", genome.dump()},
                            {"lay_pheromones", c.controller.lay_pheromones ? "true" : "false"}},
                           c.robots,
                           c.physics,

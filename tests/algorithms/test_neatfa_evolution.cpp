@@ -119,6 +119,55 @@ TEST(NeatfaEvolution, CommonEnvironmentsAreSharedByAGenerationAndRedrawnByTheNex
   }
 }
 
+// A genome's trials are a pure function of the genome (not its id) and its environments, so
+// the backend answers a repeat from memory: a clone in a generation on common environments, an
+// elite back on the fixed ones.
+TEST(NeatfaEvolution, RepeatedGenomesAreAnsweredWithoutRunningTheirTrials) {
+  const char* kClones = R"([evolution]
+seed = 5
+generations = 10
+robots = 4
+distributions = ["semi-clustered"]
+trials = 2
+environments = "common"
+champion_candidates = 0
+[neat]
+population_size = 20
+[world]
+duration_s = 60
+)";
+  auto backend = make_thread_backend(2);
+  run_neatfa_evolution(read_neatfa_evolution_config(kClones, "clones.toml"), fresh_dir("clones"),
+                       *backend, false);
+  EXPECT_GT(backend->repeats_answered(), 0);  // a clone, of another id, in one generation
+  auto fixed = make_thread_backend(2);
+  run_neatfa_evolution(read_neatfa_evolution_config(kSmoke, "smoke.toml"), fresh_dir("elites"),
+                       *fixed, false);
+  EXPECT_GT(fixed->repeats_answered(), 0);
+}
+
+// The remembered answers are the bits that running again gives: a run made one generation a
+// process (each resumed with a new backend, which remembers nothing) equals the whole run.
+TEST(NeatfaEvolution, RememberedAnswersEqualRunningAgain) {
+  const auto c = read_neatfa_evolution_config(kSmoke, "smoke.toml");
+  const fs::path whole = fresh_dir("remembered"), parts = fresh_dir("forgotten");
+  auto backend = make_thread_backend(2);
+  run_neatfa_evolution(c, whole, *backend, false);
+  ASSERT_GT(backend->repeats_answered(), 0);
+  long repeats = 0;
+  RunOutcome outcome = RunOutcome::interrupted;
+  for (int run = 0; run <= c.generations && outcome != RunOutcome::finished; ++run) {
+    request_stop();  // one generation
+    auto fresh = make_thread_backend(2);
+    outcome = run_neatfa_evolution(c, parts, *fresh, run > 0);
+    repeats += fresh->repeats_answered();
+  }
+  clear_stop_request();
+  ASSERT_EQ(outcome, RunOutcome::finished);
+  EXPECT_LT(repeats, backend->repeats_answered());
+  expect_same_outputs(whole, parts);
+}
+
 // With held-out selection the champion is the genome with the best held-out score, which
 // generations.csv reports beside the training scores, and re-evaluating it on the held-out
 // environments gives that score again.
