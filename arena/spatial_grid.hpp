@@ -179,8 +179,9 @@ class NeighbourLists {
         if (n == items_.size()) items_.resize(2 * n + 64);
         const Vec2 q = grid.point(static_cast<std::size_t>(j));
         items_[n] = j;
-        n += (static_cast<std::size_t>(j) != i) & (std::abs(q.x - p.x) <= half_width) &
-             (std::abs(q.y - p.y) <= half_width);
+        const bool near_x = std::abs(q.x - p.x) <= half_width;
+        const bool near_y = std::abs(q.y - p.y) <= half_width;
+        n += (static_cast<std::size_t>(j) != i) & near_x & near_y;
       });
     }
     start_[count] = static_cast<int>(n);

@@ -48,7 +48,12 @@ class LevyBrain {
  private:
   void start_step(const RobotObservation& o) {
     homing_ = false;
-    nav_.go_to(o.position + step_length() * unit(rng_.uniform(0.0, 2 * kPi)), o);
+    // The two draws in statements of their own: as operands of one expression their order was
+    // the compiler's (GCC drew the direction first, clang the length). GCC's order is kept, the
+    // one every committed result was made with.
+    const double direction = rng_.uniform(0.0, 2 * kPi);
+    const double length = step_length();
+    nav_.go_to(o.position + length * unit(direction), o);
   }
 
   double step_length() {

@@ -82,6 +82,9 @@ struct Golden {
 // double readings they replace) and the range sectors' walls in double lanes without a cosine
 // (a rounding apart) change the NeatFA trials alone; no other algorithm reads those sensors,
 // and every other hash is unchanged.
+// The Levy walk's hashes came last (it had none): they pin the order of a step's two draws, the
+// direction before the length, which a clang build had reversed (the operands of one
+// expression) until the draws got statements of their own.
 constexpr Golden kGolden[] = {
     {"random", PhysicsKind::kinematic, PickupRules::equal, 6, 0x2405f0aa0165546aULL},
     {"random", PhysicsKind::box2d, PickupRules::equal, 6, 0xbc7eaa26e24bba34ULL},
@@ -93,10 +96,13 @@ constexpr Golden kGolden[] = {
     {"neatfa", PhysicsKind::box2d, PickupRules::equal, 6, 0x6558d83d8a5a24faULL},
     {"ddsa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x45bcd1d65562e794ULL},
     {"cpfa", PhysicsKind::kinematic, PickupRules::originals, 6, 0x4d8a8b6f3cec1f96ULL},
+    {"levy", PhysicsKind::kinematic, PickupRules::equal, 6, 0xd5feb0d1ccc61842ULL},
+    {"levy", PhysicsKind::box2d, PickupRules::equal, 6, 0x70ee2264fc5379e2ULL},
     // Crowds: jams, where motor-held contacts take their fallback and cuts cascade.
     {"random", PhysicsKind::kinematic, PickupRules::equal, 30, 0x4a2a07b565a72f5bULL},
     {"ddsa", PhysicsKind::kinematic, PickupRules::equal, 30, 0x1ee52678f8bacac5ULL},
     {"cpfa", PhysicsKind::kinematic, PickupRules::equal, 30, 0x9b27da3e9dc2ce66ULL},
+    {"levy", PhysicsKind::kinematic, PickupRules::equal, 30, 0x74198b79695667a0ULL},
 };
 
 void expect_golden(const Golden& g) {
