@@ -50,11 +50,7 @@ class ThreadBackend final : public EvaluationBackend {
 
 std::vector<std::string> EvaluationBackend::run(const Job& job,
                                                 std::span<const std::string> payloads) {
-  if (job.kind != job_kind_ || job.context != job_context_) {
-    answers_.clear();
-    job_kind_ = job.kind;
-    job_context_ = job.context;
-  }
+  if (job_.change_to(job)) answers_.clear();
   const long call = ++calls_;
   // The payloads not answered before, each once, in the order they first appear.
   std::unordered_map<std::string_view, std::size_t> fresh_index;
@@ -101,11 +97,18 @@ JobRunner make_job_runner(const Job& job) {
   return factory(job.context);
 }
 
-bool JobRunnerCache::use(const Job& job) {
-  if (runner_ && job.kind == kind_ && job.context == context_) return false;
-  runner_ = make_job_runner(job);
+bool CurrentJob::change_to(const Job& job) {
+  if (set_ && job.kind == kind_ && job.context == context_) return false;
   kind_ = job.kind;
   context_ = job.context;
+  set_ = true;
+  return true;
+}
+
+bool JobRunnerCache::use(const Job& job) {
+  if (!job_.change_to(job) && runner_) return false;
+  runner_ = {};  // a factory that throws leaves none, so that the next use() builds again
+  runner_ = make_job_runner(job);
   return true;
 }
 

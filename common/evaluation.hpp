@@ -29,6 +29,17 @@ using JobRunnerFactory = std::function<JobRunner(const std::string& context)>;
 void register_job_kind(const std::string& kind, JobRunnerFactory factory);
 JobRunner make_job_runner(const Job& job);
 
+// The last job something was kept for (a runner, answers): whether the next one differs.
+class CurrentJob {
+ public:
+  // Makes `job` current; returns whether it differs from the previous one (the first does).
+  bool change_to(const Job& job);
+
+ private:
+  std::string kind_, context_;
+  bool set_ = false;
+};
+
 // What a backend keeps between calls: the runner of the last job, rebuilt only when the job
 // changes (a new experiment stage).
 class JobRunnerCache {
@@ -38,7 +49,7 @@ class JobRunnerCache {
   const JobRunner& runner() const { return runner_; }
 
  private:
-  std::string kind_, context_;
+  CurrentJob job_;
   JobRunner runner_;
 };
 
@@ -71,7 +82,7 @@ class EvaluationBackend {
     std::string result;
     long call;  // the last call that asked for it
   };
-  std::string job_kind_, job_context_;
+  CurrentJob job_;
   std::unordered_map<std::string, Answer> answers_;  // the job's, from its last calls
   long calls_ = 0;
   long repeats_answered_ = 0;
