@@ -206,6 +206,7 @@ HWY_AFTER_NAMESPACE();
 #include "algorithms/neatfa/neat/network.hpp"
 #include "algorithms/neatfa/synthetic_genome.hpp"
 #include "arena/config.hpp"
+#include "arena/geometry.hpp"
 #include "arena/observation.hpp"
 #include "arena/sensor_lanes.hpp"
 #include "common/rng.hpp"
@@ -244,7 +245,7 @@ struct Batch {
             clear = clear && dx * dx + dy * dy > 0.04;
           }
         }
-        const double h = rng.uniform(0, 2 * M_PI);
+        const double h = rng.uniform(0, 2 * kPi);
         fx[l] = std::cos(h);
         fy[l] = std::sin(h);
       }
