@@ -23,7 +23,7 @@ namespace forage::lanes_design {
 inline constexpr std::size_t kTrials = 10;      // a training batch (the paper's trials)
 inline constexpr std::size_t kTrialLanes = 16;  // the batch's trials, padded to whole vectors
 
-// What the kernels read and write (robots x kTrialLanes each, robot-major).
+// The world's constants the kernels use (their arrays: robots x kTrialLanes, robot-major).
 struct Geometry {
   double radius, reach, sight, arena_half, wall, separation, dt;
 };
@@ -221,8 +221,9 @@ namespace {
 struct Batch {
   int robots = 0;
   std::vector<double> x, y, fx, fy, start_x, start_y, corr_x, corr_y, left, right;
-  std::vector<double> gap;  // 4 sectors a robot row, sector s of robot r at 4 r rows + s rows
-  SensorLanes lanes;        // the committed kernels' inputs and outputs, lane for lane
+  std::vector<double>
+      gap;            // the range sectors' gaps: robot r's sector s at (4 r + s) * kTrialLanes
+  SensorLanes lanes;  // the committed kernels' inputs and outputs, lane for lane
 
   // Robots uniform in the start square (SPEC 1), not overlapping, random headings.
   Batch(int n, Rng& rng) : robots(n) {
