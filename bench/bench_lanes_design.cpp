@@ -107,6 +107,25 @@ void Drive(std::size_t lanes, const Geometry& g, const double* left, const doubl
   }
 }
 
+// Robots i and j of the trials from lane t on: their lanes, positions and separation.
+struct PairLanes {
+  std::size_t li, lj;
+  V xi, yi, xj, yj, dx, dy, d2;
+};
+HWY_INLINE PairLanes LoadPair(D d, const double* x, const double* y, int i, int j, std::size_t t) {
+  PairLanes p;
+  p.li = static_cast<std::size_t>(i) * kTrialLanes + t;
+  p.lj = static_cast<std::size_t>(j) * kTrialLanes + t;
+  p.xi = hn::LoadU(d, x + p.li);
+  p.yi = hn::LoadU(d, y + p.li);
+  p.xj = hn::LoadU(d, x + p.lj);
+  p.yj = hn::LoadU(d, y + p.lj);
+  p.dx = p.xj - p.xi;
+  p.dy = p.yj - p.yi;
+  p.d2 = p.dx * p.dx + p.dy * p.dy;
+  return p;
+}
+
 // Motor-held contacts as Jacobi passes: every pair's cut from the same positions, summed per
 // robot; where overlaps remain after the passes, both robots back to their starts, round after
 // round, until none reverts. Returns the cuts made (for the model's report).
@@ -127,11 +146,7 @@ int HoldContacts(int robots, int passes, const Geometry& g, double* x, double* y
     for (int i = 0; i < robots; ++i) {
       for (int j = i + 1; j < robots; ++j) {
         for (std::size_t t = 0; t < kTrialLanes; t += hn::Lanes(d)) {
-          const std::size_t li = static_cast<std::size_t>(i) * kTrialLanes + t;
-          const std::size_t lj = static_cast<std::size_t>(j) * kTrialLanes + t;
-          const V xi = hn::LoadU(d, x + li), yi = hn::LoadU(d, y + li);
-          const V xj = hn::LoadU(d, x + lj), yj = hn::LoadU(d, y + lj);
-          const V dx = xj - xi, dy = yj - yi, d2 = dx * dx + dy * dy;
+          const auto [li, lj, xi, yi, xj, yj, dx, dy, d2] = LoadPair(d, x, y, i, j, t);
           const auto over = hn::Lt(d2, limit2);
           if (hn::AllFalse(d, over)) continue;  // most pairs of most ticks
           const V dist = hn::Sqrt(hn::Max(d2, tiny));
@@ -167,13 +182,11 @@ int HoldContacts(int robots, int passes, const Geometry& g, double* x, double* y
     for (int i = 0; i < robots; ++i) {
       for (int j = i + 1; j < robots; ++j) {
         for (std::size_t t = 0; t < kTrialLanes; t += hn::Lanes(d)) {
-          const std::size_t li = static_cast<std::size_t>(i) * kTrialLanes + t;
-          const std::size_t lj = static_cast<std::size_t>(j) * kTrialLanes + t;
-          const V xi = hn::LoadU(d, x + li), yi = hn::LoadU(d, y + li);
-          const V xj = hn::LoadU(d, x + lj), yj = hn::LoadU(d, y + lj);
-          const V dx = xj - xi, dy = yj - yi;
-          const auto over = hn::Lt(dx * dx + dy * dy, limit2);
+          const PairLanes p = LoadPair(d, x, y, i, j, t);
+          const auto over = hn::Lt(p.d2, limit2);
           if (hn::AllFalse(d, over)) continue;
+          const std::size_t li = p.li, lj = p.lj;
+          const V xi = p.xi, yi = p.yi, xj = p.xj, yj = p.yj;
           const V s_xi = hn::LoadU(d, sx + li), s_yi = hn::LoadU(d, sy + li);
           const V s_xj = hn::LoadU(d, sx + lj), s_yj = hn::LoadU(d, sy + lj);
           const auto away = hn::Or(hn::Or(hn::Ne(xi, s_xi), hn::Ne(yi, s_yi)),
