@@ -103,6 +103,12 @@ class PhysicsEngine {
   // phase: it covers at least contact_reach_m(config)).
   virtual void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
                     const NeighbourLists& near) = 0;
+  // An engine whose step() moves every robot by drive() and then settles the contacts can have
+  // the arcs of a whole lockstep batch computed together (step_batch in world.hpp): step() is
+  // then remember_starts(poses), drive() of every pose, settle(poses, near).
+  virtual bool drives_then_settles() const { return false; }
+  virtual void remember_starts(const std::vector<RobotPose>& /*poses*/) {}
+  virtual void settle(std::vector<RobotPose>& /*poses*/, const NeighbourLists& /*near*/) {}
 };
 
 // One engine per trial: Box2D is deterministic only for the same creation order, so a fresh

@@ -32,13 +32,24 @@ class KinematicEngine final : public PhysicsEngine {
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
             const NeighbourLists& near) override {
-    advance(poses, wheels, near);
+    remember_starts(poses);
+    drive_each(poses, wheels);
+    advance(poses, near);
+  }
+  bool drives_then_settles() const override { return true; }
+  void remember_starts(const std::vector<RobotPose>& poses) override {
+    start_.resize(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) start_[i] = poses[i].position;
+  }
+  void settle(std::vector<RobotPose>& poses, const NeighbourLists& near) override {
+    advance(poses, near);
   }
 
  private:
-  // The step itself, compiled for each x86-64 level (a virtual function cannot be).
-  void advance(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
-               const NeighbourLists& near);
+  // The arcs, then the contacts of a step, each compiled for every x86-64 level (a virtual
+  // function cannot be).
+  void drive_each(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) const;
+  void advance(std::vector<RobotPose>& poses, const NeighbourLists& near);
   void clamp_to_walls(Vec2& p) const {
     p.x = std::clamp(p.x, -wall_, wall_);
     p.y = std::clamp(p.y, -wall_, wall_);
@@ -197,16 +208,17 @@ class KinematicEngine final : public PhysicsEngine {
   std::vector<int> moved_at_, idle_since_;       // cut numbers (hold_contacts)
 };
 
+FORAGE_MULTIVERSION void KinematicEngine::drive_each(std::vector<RobotPose>& poses,
+                                                     std::span<const WheelSpeeds> wheels) const {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    poses[i] = drive(poses[i], wheels[i], separation_, dt_);
+  }
+}
+
 FORAGE_MULTIVERSION void KinematicEngine::advance(std::vector<RobotPose>& poses,
-                                                  std::span<const WheelSpeeds> wheels,
                                                   const NeighbourLists& near) {
   if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
-  start_.resize(poses.size());
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    start_[i] = poses[i].position;
-    poses[i] = drive(poses[i], wheels[i], separation_, dt_);
-    clamp_to_walls(poses[i].position);
-  }
+  for (RobotPose& p : poses) clamp_to_walls(p.position);
   find_contacts(poses, near);
   if (rule_ == ContactRule::motor) {
     hold_contacts(poses, near);

@@ -66,7 +66,13 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
   }
 
   std::vector<uint8_t> active(k_trials, 1);
+  std::vector<World*> stepped;  // step_batch's view of the worlds
+  for (auto& w : worlds) stepped.push_back(w.get());
+  // The arcs in lanes for the algorithms that advance trials in lockstep (NeatFA: its turns
+  // rarely repeat); drive()'s memo of repeated turns serves the others better.
+  const bool arcs_in_lanes = algorithm.lockstep_trials() > 1;
   SensorLanes lanes;  // observe_batch's scratch
+  BatchStepScratch stepping;
   std::vector<RobotObservation> observations(k_trials * robots);
   std::vector<RobotCommand> commands(k_trials * robots);
   std::vector<TrialResult> results(k_trials);
@@ -84,9 +90,9 @@ std::vector<TrialResult> run_batch(const Algorithm& algorithm, const BatchSetup&
   for (int64_t tick = 0; tick < max_ticks && running > 0; ++tick) {
     observe_batch(views, active, sensors, observations, steps, lanes);
     controller->act(views, active, observations, commands);
+    step_batch(stepped, active, commands, steps, arcs_in_lanes, stepping);
     for (std::size_t t = 0; t < k_trials; ++t) {
       if (!active[t]) continue;
-      worlds[t]->step(std::span(commands).subspan(t * robots, robots), steps[t]);
       if (observer) observer->on_tick(static_cast<int>(t), *worlds[t], *controller);
       if (config.end_when_all_delivered && worlds[t]->all_delivered()) finish(t);
     }

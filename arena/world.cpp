@@ -127,6 +127,68 @@ void World::check_context(const StepContext& context) const {
 }
 
 void World::step(std::span<const RobotCommand> commands, StepContext& context) {
+  const bool pickup_tick = begin_step(commands, context);
+  physics_->step(poses_, wheels_, near_);
+  end_step(commands, pickup_tick, context);
+}
+
+void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
+                std::span<const RobotCommand> commands, std::span<StepContext> contexts,
+                bool arcs_in_lanes, BatchStepScratch& scratch) {
+  std::vector<std::size_t>& first = scratch.first;
+  std::vector<uint8_t>& pickup_tick = scratch.pickup_tick;
+  DriveLanes& lanes = scratch.arcs;
+  first.assign(worlds.size() + 1, 0);
+  pickup_tick.assign(worlds.size(), 0);
+  const World* any = nullptr;
+  std::size_t robots = 0;
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    const World& w = *worlds[t];
+    first[t + 1] = first[t] + w.poses_.size();
+    if (!active[t]) continue;
+    robots += w.poses_.size();
+    if (!any) any = &w;
+    // One arc for every lane: the same wheel separation and tick.
+    arcs_in_lanes = arcs_in_lanes && w.physics_->drives_then_settles() &&
+                    w.config_->wheel_separation_m == any->config_->wheel_separation_m &&
+                    w.config_->ticks_per_second == any->config_->ticks_per_second;
+  }
+  if (!any) return;
+  auto commands_of = [&](std::size_t t) {
+    return commands.subspan(first[t], first[t + 1] - first[t]);
+  };
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    if (active[t]) pickup_tick[t] = worlds[t]->begin_step(commands_of(t), contexts[t]);
+  }
+  if (arcs_in_lanes) {
+    lanes.resize(robots);
+    std::size_t k = 0;
+    for (std::size_t t = 0; t < worlds.size(); ++t) {
+      if (!active[t]) continue;
+      World& w = *worlds[t];
+      w.physics_->remember_starts(w.poses_);
+      for (std::size_t i = 0; i < w.poses_.size(); ++i) lanes.set(k++, w.poses_[i], w.wheels_[i]);
+    }
+    lanes.drive_all(any->config_->wheel_separation_m, any->config_->dt_s());
+    k = 0;
+    for (std::size_t t = 0; t < worlds.size(); ++t) {
+      if (!active[t]) continue;
+      World& w = *worlds[t];
+      for (RobotPose& p : w.poses_) p = lanes.driven(k++);
+      w.physics_->settle(w.poses_, w.near_);
+    }
+  } else {
+    for (std::size_t t = 0; t < worlds.size(); ++t) {
+      World& w = *worlds[t];
+      if (active[t]) w.physics_->step(w.poses_, w.wheels_, w.near_);
+    }
+  }
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    if (active[t]) worlds[t]->end_step(commands_of(t), pickup_tick[t], contexts[t]);
+  }
+}
+
+bool World::begin_step(std::span<const RobotCommand> commands, StepContext& context) {
   check_context(context);
   const ErrorModels& errors = config_->errors;
   const double vmax = config_->max_wheel_speed_mps;
@@ -145,8 +207,12 @@ void World::step(std::span<const RobotCommand> commands, StepContext& context) {
     odometry_from_.resize(poses_.size());
     for (std::size_t i = 0; i < poses_.size(); ++i) odometry_from_[i] = poses_[i].position;
   }
-  physics_->step(poses_, wheels_, near_);
-  if (errors.odometry_drift > 0) drift_odometry(tick_);
+  return pickup_tick;
+}
+
+void World::end_step(std::span<const RobotCommand> commands, bool pickup_tick,
+                     StepContext& context) {
+  if (config_->errors.odometry_drift > 0) drift_odometry(tick_);
   index_robots();
   ++tick_;
   pick_up_and_deliver(commands, pickup_tick, context);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "arena/config.hpp"
+#include "arena/drive_lanes.hpp"
 #include "arena/observation.hpp"
 #include "arena/pheromones.hpp"
 #include "arena/physics.hpp"
@@ -47,6 +48,13 @@ struct WorldSetup {
   const std::vector<RobotPose>* poses = nullptr;
 };
 
+// step_batch's scratch, kept from tick to tick.
+struct BatchStepScratch {
+  DriveLanes arcs;
+  std::vector<std::size_t> first;    // where each world's commands start
+  std::vector<uint8_t> pickup_tick;  // whether each world senses pick-ups this tick
+};
+
 class World {
  public:
   explicit World(const WorldSetup& setup);
@@ -61,6 +69,13 @@ class World {
                             std::span<StepContext> contexts, SensorLanes& lanes);
   // Advances one tick: lays pheromones, moves robots, then pickups, deliveries and decay.
   void step(std::span<const RobotCommand> commands, StepContext& context);
+  // step() of every active world of a lockstep batch (commands: robot_count() a world, in the
+  // worlds' order, as observe_batch's observations; contexts: one a world), with the same
+  // results. With `arcs_in_lanes`, the kinematic robots' arcs of the whole batch are computed in
+  // one pass of lanes (DriveLanes).
+  friend void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
+                         std::span<const RobotCommand> commands, std::span<StepContext> contexts,
+                         bool arcs_in_lanes, BatchStepScratch& scratch);
 
   // Every seed delivered (the trial may end early).
   bool all_delivered() const { return deliveries_ == seed_count(); }
@@ -112,6 +127,10 @@ class World {
   void stage_lanes(SensorLanes& lanes, std::size_t first) const;
   void observe_staged(unsigned sensors, std::span<RobotObservation> out, StepContext& context,
                       const SensorLanes& lanes, std::size_t first) const;
+  // step() in two parts, before and after the physics; begin_step returns whether this tick
+  // senses pick-ups, which end_step needs.
+  bool begin_step(std::span<const RobotCommand> commands, StepContext& context);
+  void end_step(std::span<const RobotCommand> commands, bool pickup_tick, StepContext& context);
   bool stopped(int robot, int64_t tick) const { return failure_tick_[robot] <= tick; }
   // The error models' parts of a tick (each called only when its model is on).
   void add_wheel_noise();
@@ -183,6 +202,10 @@ class World {
 void observe_batch(std::span<const World* const> worlds, std::span<const uint8_t> active,
                    unsigned sensors, std::span<RobotObservation> out,
                    std::span<StepContext> contexts, SensorLanes& lanes);
+
+void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
+                std::span<const RobotCommand> commands, std::span<StepContext> contexts,
+                bool arcs_in_lanes, BatchStepScratch& scratch);
 
 // Start poses (SPEC 1). `square`: uniform in the start square, not overlapping, random headings;
 // the square grows when the swarm would cover more than a third of it (a large swarm). `grid`:

@@ -51,20 +51,22 @@ inline double exp_reduced(double r) {
   return 1.0 + r * (1.0 + r * p);
 }
 
-// sin(r) and cos(r) for |r| <= pi / 4: Taylor to degree 17 and 18.
+// sin(r) and cos(r) for |r| <= pi / 4: Taylor to degree 17 and 18, as r - r z p(z) and
+// 1 - (z / 2 - z^2 q(z)), z = r^2, with p's and q's coefficients here (the lanes' version,
+// arena/drive_lanes.cpp, evaluates the same).
+inline constexpr double kSinTaylor[8] = {
+    -1.0 / 355687428096000.0, 1.0 / 1307674368000.0, -1.0 / 6227020800.0, 1.0 / 39916800.0,
+    -1.0 / 362880.0,          1.0 / 5040.0,          -1.0 / 120.0,        1.0 / 6.0};
+inline constexpr double kCosTaylor[8] = {
+    -1.0 / 6402373705728000.0, 1.0 / 20922789888000.0, -1.0 / 87178291200.0, 1.0 / 479001600.0,
+    -1.0 / 3628800.0,          1.0 / 40320.0,          -1.0 / 720.0,         1.0 / 24.0};
 inline double sin_reduced(double r) {
   const double z = r * r;
-  const double p =
-      horner(z, {-1.0 / 355687428096000.0, 1.0 / 1307674368000.0, -1.0 / 6227020800.0,
-                 1.0 / 39916800.0, -1.0 / 362880.0, 1.0 / 5040.0, -1.0 / 120.0, 1.0 / 6.0});
-  return r - r * z * p;
+  return r - r * z * horner(z, kSinTaylor);
 }
 inline double cos_reduced(double r) {
   const double z = r * r;
-  const double p =
-      horner(z, {-1.0 / 6402373705728000.0, 1.0 / 20922789888000.0, -1.0 / 87178291200.0,
-                 1.0 / 479001600.0, -1.0 / 3628800.0, 1.0 / 40320.0, -1.0 / 720.0, 1.0 / 24.0});
-  return 1.0 - (0.5 * z - z * z * p);
+  return 1.0 - (0.5 * z - z * z * horner(z, kCosTaylor));
 }
 
 // atan(t) for |t| <= 1 / 16: Taylor to degree 17 (the remainder is below 2^-70 t), as
