@@ -54,7 +54,9 @@ class Algorithm {
     return {config.pickup_radius_m, 1};
   }
   // How many trials its training advances in lockstep (one batch of run_batch): `forage bench`
-  // measures at this batch by default, so that it shows the speed training gets.
+  // measures at this batch by default, so that it shows the speed training gets. Above 1, its
+  // batches' arcs also run in lanes (step_batch, world.hpp), which pays where turns rarely
+  // repeat; one at a time, drive() remembers repeated turns. Either way, the same bits.
   virtual int lockstep_trials() const { return 1; }
 };
 

@@ -34,7 +34,7 @@ class KinematicEngine final : public PhysicsEngine {
             const NeighbourLists& near) override {
     remember_starts(poses);
     drive_each(poses, wheels);
-    advance(poses, near);
+    settle_contacts(poses, near);
   }
   bool drives_then_settles() const override { return true; }
   void remember_starts(const std::vector<RobotPose>& poses) override {
@@ -42,14 +42,14 @@ class KinematicEngine final : public PhysicsEngine {
     for (std::size_t i = 0; i < poses.size(); ++i) start_[i] = poses[i].position;
   }
   void settle(std::vector<RobotPose>& poses, const NeighbourLists& near) override {
-    advance(poses, near);
+    settle_contacts(poses, near);
   }
 
  private:
   // The arcs, then the contacts of a step, each compiled for every x86-64 level (a virtual
   // function cannot be).
   void drive_each(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) const;
-  void advance(std::vector<RobotPose>& poses, const NeighbourLists& near);
+  void settle_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near);
   void clamp_to_walls(Vec2& p) const {
     p.x = std::clamp(p.x, -wall_, wall_);
     p.y = std::clamp(p.y, -wall_, wall_);
@@ -215,8 +215,8 @@ FORAGE_MULTIVERSION void KinematicEngine::drive_each(std::vector<RobotPose>& pos
   }
 }
 
-FORAGE_MULTIVERSION void KinematicEngine::advance(std::vector<RobotPose>& poses,
-                                                  const NeighbourLists& near) {
+FORAGE_MULTIVERSION void KinematicEngine::settle_contacts(std::vector<RobotPose>& poses,
+                                                          const NeighbourLists& near) {
   if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
   for (RobotPose& p : poses) clamp_to_walls(p.position);
   find_contacts(poses, near);
