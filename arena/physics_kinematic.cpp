@@ -32,9 +32,7 @@ class KinematicEngine final : public PhysicsEngine {
 
   void step(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
             const NeighbourLists& near) override {
-    remember_starts(poses);
-    drive_each(poses, wheels);
-    settle_contacts(poses, near);
+    advance(poses, wheels, near);
   }
   bool drives_then_settles() const override { return true; }
   void remember_starts(const std::vector<RobotPose>& poses) override {
@@ -46,10 +44,13 @@ class KinematicEngine final : public PhysicsEngine {
   }
 
  private:
-  // The arcs, then the contacts of a step, each compiled for every x86-64 level (a virtual
-  // function cannot be).
-  void drive_each(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels) const;
+  // A whole step (the starts, the arcs and the walls in one pass), and the part of it after
+  // the arcs, each compiled for every x86-64 level (a virtual function cannot be); both end in
+  // hold_or_relax (inlined into each).
+  void advance(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
+               const NeighbourLists& near);
   void settle_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near);
+  void hold_or_relax(std::vector<RobotPose>& poses, const NeighbourLists& near);
   void clamp_to_walls(Vec2& p) const {
     p.x = std::clamp(p.x, -wall_, wall_);
     p.y = std::clamp(p.y, -wall_, wall_);
@@ -208,17 +209,10 @@ class KinematicEngine final : public PhysicsEngine {
   std::vector<int> moved_at_, idle_since_;       // cut numbers (hold_contacts)
 };
 
-FORAGE_MULTIVERSION void KinematicEngine::drive_each(std::vector<RobotPose>& poses,
-                                                     std::span<const WheelSpeeds> wheels) const {
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    poses[i] = drive(poses[i], wheels[i], separation_, dt_);
-  }
-}
-
-FORAGE_MULTIVERSION void KinematicEngine::settle_contacts(std::vector<RobotPose>& poses,
-                                                          const NeighbourLists& near) {
+// Inlined into both callers, so that each of their x86-64 levels compiles it as its own.
+[[gnu::always_inline]] inline void KinematicEngine::hold_or_relax(std::vector<RobotPose>& poses,
+                                                                  const NeighbourLists& near) {
   if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
-  for (RobotPose& p : poses) clamp_to_walls(p.position);
   find_contacts(poses, near);
   if (rule_ == ContactRule::motor) {
     hold_contacts(poses, near);
@@ -233,6 +227,24 @@ FORAGE_MULTIVERSION void KinematicEngine::settle_contacts(std::vector<RobotPose>
   constexpr int kPasses = 12;
   for (int pass = 0; pass < kPasses && relax_contacts(poses); ++pass) {
   }
+}
+
+FORAGE_MULTIVERSION void KinematicEngine::advance(std::vector<RobotPose>& poses,
+                                                  std::span<const WheelSpeeds> wheels,
+                                                  const NeighbourLists& near) {
+  start_.resize(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    start_[i] = poses[i].position;
+    poses[i] = drive(poses[i], wheels[i], separation_, dt_);
+    clamp_to_walls(poses[i].position);
+  }
+  hold_or_relax(poses, near);
+}
+
+FORAGE_MULTIVERSION void KinematicEngine::settle_contacts(std::vector<RobotPose>& poses,
+                                                          const NeighbourLists& near) {
+  for (RobotPose& p : poses) clamp_to_walls(p.position);
+  hold_or_relax(poses, near);
 }
 
 }  // namespace

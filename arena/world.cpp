@@ -136,10 +136,7 @@ void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
                 std::span<const RobotCommand> commands, std::span<StepContext> contexts,
                 bool arcs_in_lanes, BatchStepScratch& scratch) {
   std::vector<std::size_t>& first = scratch.first;
-  std::vector<uint8_t>& pickup_tick = scratch.pickup_tick;
-  DriveLanes& lanes = scratch.arcs;
   first.assign(worlds.size() + 1, 0);
-  pickup_tick.assign(worlds.size(), 0);
   const World* any = nullptr;
   std::size_t robots = 0;
   for (std::size_t t = 0; t < worlds.size(); ++t) {
@@ -153,38 +150,35 @@ void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
                     w.config_->wheel_separation_m == any->config_->wheel_separation_m &&
                     w.config_->ticks_per_second == any->config_->ticks_per_second;
   }
-  if (!any) return;
   auto commands_of = [&](std::size_t t) {
     return commands.subspan(first[t], first[t + 1] - first[t]);
   };
-  for (std::size_t t = 0; t < worlds.size(); ++t) {
-    if (active[t]) pickup_tick[t] = worlds[t]->begin_step(commands_of(t), contexts[t]);
+  if (!any || !arcs_in_lanes) {  // world by world, as step() alone
+    for (std::size_t t = 0; t < worlds.size(); ++t) {
+      if (active[t]) worlds[t]->step(commands_of(t), contexts[t]);
+    }
+    return;
   }
-  if (arcs_in_lanes) {
-    lanes.resize(robots);
-    std::size_t k = 0;
-    for (std::size_t t = 0; t < worlds.size(); ++t) {
-      if (!active[t]) continue;
-      World& w = *worlds[t];
-      w.physics_->remember_starts(w.poses_);
-      for (std::size_t i = 0; i < w.poses_.size(); ++i) lanes.set(k++, w.poses_[i], w.wheels_[i]);
-    }
-    lanes.drive_all(any->config_->wheel_separation_m, any->config_->dt_s());
-    k = 0;
-    for (std::size_t t = 0; t < worlds.size(); ++t) {
-      if (!active[t]) continue;
-      World& w = *worlds[t];
-      for (RobotPose& p : w.poses_) p = lanes.driven(k++);
-      w.physics_->settle(w.poses_, w.near_);
-    }
-  } else {
-    for (std::size_t t = 0; t < worlds.size(); ++t) {
-      World& w = *worlds[t];
-      if (active[t]) w.physics_->step(w.poses_, w.wheels_, w.near_);
-    }
-  }
+  std::vector<uint8_t>& pickup_tick = scratch.pickup_tick;
+  pickup_tick.assign(worlds.size(), 0);
+  DriveLanes& lanes = scratch.arcs;
+  lanes.resize(robots);
+  std::size_t k = 0;
   for (std::size_t t = 0; t < worlds.size(); ++t) {
-    if (active[t]) worlds[t]->end_step(commands_of(t), pickup_tick[t], contexts[t]);
+    if (!active[t]) continue;
+    World& w = *worlds[t];
+    pickup_tick[t] = w.begin_step(commands_of(t), contexts[t]);
+    w.physics_->remember_starts(w.poses_);
+    for (std::size_t i = 0; i < w.poses_.size(); ++i) lanes.set(k++, w.poses_[i], w.wheels_[i]);
+  }
+  lanes.drive_all(any->config_->wheel_separation_m, any->config_->dt_s());
+  k = 0;
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    if (!active[t]) continue;
+    World& w = *worlds[t];
+    for (RobotPose& p : w.poses_) p = lanes.driven(k++);
+    w.physics_->settle(w.poses_, w.near_);
+    w.end_step(commands_of(t), pickup_tick[t], contexts[t]);
   }
 }
 
