@@ -127,9 +127,9 @@ void World::check_context(const StepContext& context) const {
 }
 
 void World::step(std::span<const RobotCommand> commands, StepContext& context) {
-  const bool pickup_tick = begin_step(commands, context);
+  begin_step(commands, context);
   physics_->step(poses_, wheels_, near_);
-  end_step(commands, pickup_tick, context);
+  end_step(commands, context);
 }
 
 void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
@@ -159,15 +159,13 @@ void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
     }
     return;
   }
-  std::vector<uint8_t>& pickup_tick = scratch.pickup_tick;
-  pickup_tick.assign(worlds.size(), 0);
   DriveLanes& lanes = scratch.arcs;
   lanes.resize(robots);
   std::size_t k = 0;
   for (std::size_t t = 0; t < worlds.size(); ++t) {
     if (!active[t]) continue;
     World& w = *worlds[t];
-    pickup_tick[t] = w.begin_step(commands_of(t), contexts[t]);
+    w.begin_step(commands_of(t), contexts[t]);
     w.physics_->remember_starts(w.poses_);
     for (std::size_t i = 0; i < w.poses_.size(); ++i) lanes.set(k++, w.poses_[i], w.wheels_[i]);
   }
@@ -178,11 +176,11 @@ void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
     World& w = *worlds[t];
     for (RobotPose& p : w.poses_) p = lanes.driven(k++);
     w.physics_->settle(w.poses_, w.near_);
-    w.end_step(commands_of(t), pickup_tick[t], contexts[t]);
+    w.end_step(commands_of(t), contexts[t]);
   }
 }
 
-bool World::begin_step(std::span<const RobotCommand> commands, StepContext& context) {
+void World::begin_step(std::span<const RobotCommand> commands, StepContext& context) {
   check_context(context);
   const ErrorModels& errors = config_->errors;
   const double vmax = config_->max_wheel_speed_mps;
@@ -195,17 +193,15 @@ bool World::begin_step(std::span<const RobotCommand> commands, StepContext& cont
   if (errors.wheel_noise > 0) add_wheel_noise();
   if (errors.failure_mean_s > 0) stop_failed_robots(context);
   lay_pheromones(commands, context);
-  // Pickup is checked on the ticks of the sensing period, counted on the tick the controllers saw.
-  const bool pickup_tick = tick_ % sensing_.period_ticks == 0;
   if (errors.odometry_drift > 0) {
     odometry_from_.resize(poses_.size());
     for (std::size_t i = 0; i < poses_.size(); ++i) odometry_from_[i] = poses_[i].position;
   }
-  return pickup_tick;
 }
 
-void World::end_step(std::span<const RobotCommand> commands, bool pickup_tick,
-                     StepContext& context) {
+void World::end_step(std::span<const RobotCommand> commands, StepContext& context) {
+  // Pickup is checked on the ticks of the sensing period, counted on the tick the controllers saw.
+  const bool pickup_tick = tick_ % sensing_.period_ticks == 0;
   if (config_->errors.odometry_drift > 0) drift_odometry(tick_);
   index_robots();
   ++tick_;

@@ -51,8 +51,7 @@ struct WorldSetup {
 // step_batch's scratch, kept from tick to tick.
 struct BatchStepScratch {
   DriveLanes arcs;
-  std::vector<std::size_t> first;    // where each world's commands start
-  std::vector<uint8_t> pickup_tick;  // whether each world senses pick-ups this tick
+  std::vector<std::size_t> first;  // where each world's commands start
 };
 
 class World {
@@ -127,10 +126,9 @@ class World {
   void stage_lanes(SensorLanes& lanes, std::size_t first) const;
   void observe_staged(unsigned sensors, std::span<RobotObservation> out, StepContext& context,
                       const SensorLanes& lanes, std::size_t first) const;
-  // step() in two parts, before and after the physics; begin_step returns whether this tick
-  // senses pick-ups, which end_step needs.
-  bool begin_step(std::span<const RobotCommand> commands, StepContext& context);
-  void end_step(std::span<const RobotCommand> commands, bool pickup_tick, StepContext& context);
+  // step() in two parts, before and after the physics (which leaves the clock alone).
+  void begin_step(std::span<const RobotCommand> commands, StepContext& context);
+  void end_step(std::span<const RobotCommand> commands, StepContext& context);
   bool stopped(int robot, int64_t tick) const { return failure_tick_[robot] <= tick; }
   // The error models' parts of a tick (each called only when its model is on).
   void add_wheel_noise();
