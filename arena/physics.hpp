@@ -109,7 +109,25 @@ class PhysicsEngine {
   virtual bool drives_then_settles() const { return false; }
   virtual void remember_starts(const std::vector<RobotPose>& /*poses*/) {}
   virtual void settle(std::vector<RobotPose>& /*poses*/, const NeighbourLists& /*near*/) {}
+  // An engine that holds contacts by the motors (the kinematic engine's `motor` rule) can have
+  // the contacts of a lockstep batch settled together (settle_batch).
+  virtual bool settles_in_lanes() const { return false; }
 };
+
+struct SettleBatchScratch;  // arena/contact_lanes.hpp
+
+// One world of a lockstep batch after its arcs: its engine, its poses, its neighbour lists.
+struct SettleJob {
+  PhysicsEngine* engine;
+  std::vector<RobotPose>* poses;
+  const NeighbourLists* near;
+};
+
+// settle() for every job, with the same poses bit for bit. Where every engine settles_in_lanes(),
+// with the same rules, the motor-held contacts' passes run in lanes across the worlds
+// (ContactLanes) for as many whole vectors of worlds as have contacts; otherwise each engine
+// settles its own.
+void settle_batch(std::span<const SettleJob> jobs, SettleBatchScratch& scratch);
 
 // One engine per trial: Box2D is deterministic only for the same creation order, so a fresh
 // world is built for every trial from the robots' initial poses.

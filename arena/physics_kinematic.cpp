@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "arena/contact_lanes.hpp"
 #include "arena/physics.hpp"
 #include "arena/spatial_grid.hpp"
 #include "common/multiversion.hpp"
@@ -42,6 +43,8 @@ class KinematicEngine final : public PhysicsEngine {
   void settle(std::vector<RobotPose>& poses, const NeighbourLists& near) override {
     settle_contacts(poses, near);
   }
+  bool settles_in_lanes() const override { return rule_ == ContactRule::motor; }
+  friend void forage::settle_batch(std::span<const SettleJob> jobs, SettleBatchScratch& scratch);
 
  private:
   // A whole step (the starts, the arcs and the walls in one pass), and the part of it after
@@ -51,6 +54,12 @@ class KinematicEngine final : public PhysicsEngine {
                const NeighbourLists& near);
   void settle_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near);
   void hold_or_relax(std::vector<RobotPose>& poses, const NeighbourLists& near);
+  // settle_batch's two halves of settle_contacts around the passes in lanes: the walls and this
+  // tick's contacts; then the positions the lanes cut, and the fallback where they cut any.
+  void find_contacts_after_arcs(std::vector<RobotPose>& poses, const NeighbourLists& near);
+  void take_cut_positions(std::vector<RobotPose>& poses, const NeighbourLists& near,
+                          const ContactLanes& lanes, std::size_t first, std::size_t lane);
+  ContactRules contact_rules() const { return {2 * radius_, kSlop, wall_, passes_}; }
   void clamp_to_walls(Vec2& p) const {
     p.x = std::clamp(p.x, -wall_, wall_);
     p.y = std::clamp(p.y, -wall_, wall_);
@@ -113,6 +122,12 @@ class KinematicEngine final : public PhysicsEngine {
   // either. The random walk at 30 robots costs +39 % over `shove` with 4 passes (+96 % with 12,
   // measured on a loaded machine; docs/arena.md).
   void hold_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near) {
+    // A cut can push a robot into a third one, so the fallback checks more pairs than contacts_.
+    if (cut_contacts(poses) > 0) keep_start_where_overlapping(poses, near);
+  }
+
+  // The passes of hold_contacts (ContactLanes runs the same in lanes); returns the cuts made.
+  int cut_contacts(std::vector<RobotPose>& poses) {
     const double contact = 2 * radius_;
     // A pair's check depends on its two positions alone (and the fixed starts), so a pair that
     // needed no cut needs none again until one of its robots is cut: cuts are numbered, each
@@ -149,8 +164,7 @@ class KinematicEngine final : public PhysicsEngine {
       }
       if (!cut) break;
     }
-    // A cut can push a robot into a third one, so the fallback checks more pairs than contacts_.
-    if (cuts > 0) keep_start_where_overlapping(poses, near);
+    return cuts;
   }
 
   // Reverting robots to their start positions, pair by pair in a fixed order, until no pair
@@ -247,7 +261,83 @@ FORAGE_MULTIVERSION void KinematicEngine::settle_contacts(std::vector<RobotPose>
   hold_or_relax(poses, near);
 }
 
+FORAGE_MULTIVERSION void KinematicEngine::find_contacts_after_arcs(std::vector<RobotPose>& poses,
+                                                                   const NeighbourLists& near) {
+  for (RobotPose& p : poses) clamp_to_walls(p.position);
+  if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
+  find_contacts(poses, near);
+}
+
+FORAGE_MULTIVERSION void KinematicEngine::take_cut_positions(std::vector<RobotPose>& poses,
+                                                             const NeighbourLists& near,
+                                                             const ContactLanes& lanes,
+                                                             std::size_t first, std::size_t lane) {
+  for (std::size_t i = 0; i < poses.size(); ++i) poses[i].position = lanes.position(first + i);
+  if (lanes.cuts(lane) > 0) keep_start_where_overlapping(poses, near);
+}
+
 }  // namespace
+
+void settle_batch(std::span<const SettleJob> jobs, SettleBatchScratch& scratch) {
+  auto kinematic = [](const SettleJob& job) { return static_cast<KinematicEngine*>(job.engine); };
+  // Jobs are checked in turn, so jobs[0] is known to be a kinematic engine before it is compared.
+  const bool in_lanes = std::all_of(jobs.begin(), jobs.end(), [&](const SettleJob& job) {
+    if (!job.engine->settles_in_lanes()) return false;
+    const KinematicEngine &k = *kinematic(job), &k0 = *kinematic(jobs[0]);
+    return k.radius_ == k0.radius_ && k.wall_ == k0.wall_ && k.passes_ == k0.passes_;
+  });
+  if (jobs.empty() || !in_lanes) {
+    for (const SettleJob& job : jobs) job.engine->settle(*job.poses, *job.near);
+    return;
+  }
+  // Lanes for the worlds with the most contacts, in whole vectors: a vector's unused lanes cost
+  // what used ones do, and a world left over is cut sooner by its own engine (forage bench, NeatFA
+  // x30 in batches of 10 at AVX-512: 163.8 ns a robot-tick with scalar passes, 149.5 with all 10
+  // worlds in two vectors, 140.5 with 8 in one and the other 2 scalar).
+  std::vector<std::size_t>& with_contacts = scratch.order;
+  with_contacts.clear();
+  for (std::size_t w = 0; w < jobs.size(); ++w) {
+    KinematicEngine& k = *kinematic(jobs[w]);
+    k.find_contacts_after_arcs(*jobs[w].poses, *jobs[w].near);
+    if (!k.contacts_.empty()) with_contacts.push_back(w);
+  }
+  const std::size_t width = ContactLanes::width();
+  const std::size_t in_lanes_count = with_contacts.size() / width * width;
+  if (in_lanes_count > 0 && in_lanes_count < with_contacts.size()) {
+    std::sort(with_contacts.begin(), with_contacts.end(), [&](std::size_t a, std::size_t b) {
+      const std::size_t ca = kinematic(jobs[a])->contacts_.size();
+      const std::size_t cb = kinematic(jobs[b])->contacts_.size();
+      return ca != cb ? ca > cb : a < b;
+    });
+  }
+  for (std::size_t n = in_lanes_count; n < with_contacts.size(); ++n) {
+    const SettleJob& job = jobs[with_contacts[n]];
+    kinematic(job)->hold_contacts(*job.poses, *job.near);
+  }
+  if (in_lanes_count == 0) return;
+  ContactLanes& lanes = scratch.lanes;
+  std::size_t robots = 0;
+  for (std::size_t n = 0; n < in_lanes_count; ++n) robots += jobs[with_contacts[n]].poses->size();
+  lanes.reset(in_lanes_count, robots);
+  std::size_t first = 0;
+  for (std::size_t n = 0; n < in_lanes_count; ++n) {
+    const SettleJob& job = jobs[with_contacts[n]];
+    const KinematicEngine& k = *kinematic(job);
+    const std::vector<RobotPose>& poses = *job.poses;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      lanes.set_robot(first + i, poses[i].position, k.start_[i]);
+    }
+    lanes.set_contacts(n, k.contacts_, first);
+    first += poses.size();
+  }
+  lanes.hold(kinematic(jobs[0])->contact_rules());
+  first = 0;
+  for (std::size_t n = 0; n < in_lanes_count; ++n) {
+    const SettleJob& job = jobs[with_contacts[n]];
+    kinematic(job)->take_cut_positions(*job.poses, *job.near, lanes, first, n);
+    first += job.poses->size();
+  }
+}
 
 std::unique_ptr<PhysicsEngine> make_kinematic_engine(const WorldConfig& config) {
   return std::make_unique<KinematicEngine>(config);

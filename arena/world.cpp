@@ -171,12 +171,17 @@ void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
   }
   lanes.drive_all(any->config_->wheel_separation_m, any->config_->dt_s());
   k = 0;
+  std::vector<SettleJob>& settling = scratch.settling;
+  settling.clear();
   for (std::size_t t = 0; t < worlds.size(); ++t) {
     if (!active[t]) continue;
     World& w = *worlds[t];
     for (RobotPose& p : w.poses_) p = lanes.driven(k++);
-    w.physics_->settle(w.poses_, w.near_);
-    w.end_step(commands_of(t), contexts[t]);
+    settling.push_back({w.physics_.get(), &w.poses_, &w.near_});
+  }
+  settle_batch(settling, scratch.settle);
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    if (active[t]) worlds[t]->end_step(commands_of(t), contexts[t]);
   }
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "arena/config.hpp"
+#include "arena/contact_lanes.hpp"
 #include "arena/drive_lanes.hpp"
 #include "arena/observation.hpp"
 #include "arena/pheromones.hpp"
@@ -51,6 +52,8 @@ struct WorldSetup {
 // step_batch's scratch, kept from tick to tick.
 struct BatchStepScratch {
   DriveLanes arcs;
+  std::vector<SettleJob> settling;
+  SettleBatchScratch settle;
   std::vector<std::size_t> first;  // where each world's commands start
 };
 
@@ -71,7 +74,8 @@ class World {
   // step() of every active world of a lockstep batch (commands: robot_count() a world, in the
   // worlds' order, as observe_batch's observations; contexts: one a world), with the same
   // results. With `arcs_in_lanes`, the kinematic robots' arcs of the whole batch are computed in
-  // one pass of lanes (DriveLanes).
+  // one pass of lanes (DriveLanes), and their motor-held contacts cut in lanes across the worlds
+  // (settle_batch).
   friend void step_batch(std::span<World* const> worlds, std::span<const uint8_t> active,
                          std::span<const RobotCommand> commands, std::span<StepContext> contexts,
                          bool arcs_in_lanes, BatchStepScratch& scratch);

@@ -86,12 +86,14 @@ TEST(DriveLanes, KeepTheirAnswersWhenTheBatchShrinks) {
   }
 }
 
-// Robots crowded round the nest so that contacts happen, each trial's wheel speeds drawn anew
-// every tick; one trial ends early (inactive from then on).
+// Robots crowded round the nest, 3 cm apart on the grid start, so that contacts happen (in
+// enough worlds at once for the contacts' lanes, ContactLanes), each trial's wheel speeds drawn
+// anew every tick; one trial ends early (inactive from then on).
 TEST(StepBatch, WithArcsInLanesEqualsEachWorldStepped) {
   WorldConfig config;
+  config.start = StartLayout::grid;
   const Distribution& distribution = config.distribution("clustered");
-  constexpr int kTrials = 5, kRobots = 9, kTicks = 400;
+  constexpr int kTrials = 10, kRobots = 16, kTicks = 400;
   auto make = [&](std::vector<std::unique_ptr<World>>& worlds, std::vector<StepContext>& steps) {
     for (int t = 0; t < kTrials; ++t) {
       WorldSetup s;
