@@ -108,7 +108,7 @@ void ContactLanes::reset(std::size_t worlds, std::size_t robots) {
   lanes_ = (worlds + kWidest - 1) / kWidest * kWidest;
   slots_ = 0;
   dummy_ = robots;
-  for (std::vector<double>* v : {&x_, &y_, &start_x_, &start_y_}) v->assign(robots + 1, 0.0);
+  for (std::vector<double>* v : {&x_, &y_}) v->assign(robots + 1, 0.0);
   i_.clear();
   j_.clear();
   for (std::vector<double>* v : {&start_xi_, &start_yi_, &start_xj_, &start_yj_, &used_}) {
@@ -118,7 +118,7 @@ void ContactLanes::reset(std::size_t worlds, std::size_t robots) {
 }
 
 void ContactLanes::set_contacts(std::size_t world, std::span<const std::pair<int, int>> contacts,
-                                std::size_t first) {
+                                std::span<const Vec2> starts, std::size_t first) {
   if (contacts.size() > slots_) {  // new slots, unused in every lane until set
     slots_ = contacts.size();
     const std::size_t n = slots_ * lanes_;
@@ -130,14 +130,13 @@ void ContactLanes::set_contacts(std::size_t world, std::span<const std::pair<int
   }
   for (std::size_t s = 0; s < contacts.size(); ++s) {
     const std::size_t at = s * lanes_ + world;
-    const std::size_t i = first + static_cast<std::size_t>(contacts[s].first);
-    const std::size_t j = first + static_cast<std::size_t>(contacts[s].second);
-    i_[at] = static_cast<int64_t>(i);
-    j_[at] = static_cast<int64_t>(j);
-    start_xi_[at] = start_x_[i];
-    start_yi_[at] = start_y_[i];
-    start_xj_[at] = start_x_[j];
-    start_yj_[at] = start_y_[j];
+    const auto [i, j] = contacts[s];
+    i_[at] = static_cast<int64_t>(first) + i;
+    j_[at] = static_cast<int64_t>(first) + j;
+    start_xi_[at] = starts[i].x;
+    start_yi_[at] = starts[i].y;
+    start_xj_[at] = starts[j].x;
+    start_yj_[at] = starts[j].y;
     used_[at] = 1.0;
   }
 }

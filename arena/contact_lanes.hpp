@@ -28,18 +28,15 @@ class ContactLanes {
   static std::size_t width();
   // A new batch of `worlds` worlds holding `robots` robots in all.
   void reset(std::size_t worlds, std::size_t robots);
-  // Robot k of the batch (its worlds' robots numbered in turn) is at `position`, having started
-  // the tick at `start`.
-  void set_robot(std::size_t k, Vec2 position, Vec2 start) {
+  // Robot k of the batch (its worlds' robots numbered in turn) is at `position`.
+  void set_robot(std::size_t k, Vec2 position) {
     x_[k] = position.x;
     y_[k] = position.y;
-    start_x_[k] = start.x;
-    start_y_[k] = start.y;
   }
-  // World w's contacts in their order, as pairs of its own robot numbers; its robot 0 is the
-  // batch's robot `first`. Set once a world, after all of its robots.
+  // World w's contacts in their order, as pairs of its own robot numbers, and where its robots
+  // started the tick; its robot 0 is the batch's robot `first`. Set once a world.
   void set_contacts(std::size_t world, std::span<const std::pair<int, int>> contacts,
-                    std::size_t first);
+                    std::span<const Vec2> starts, std::size_t first);
   // Every world's passes; then each robot's position and each world's number of cuts.
   void hold(const ContactRules& rules);
   Vec2 position(std::size_t k) const { return {x_[k], y_[k]}; }
@@ -49,7 +46,7 @@ class ContactLanes {
   static constexpr std::size_t kWidest = 8;  // doubles in the widest vector (AVX-512)
   std::size_t lanes_ = 0, slots_ = 0, dummy_ = 0;
   // Per robot, and one dummy robot that a lane's unused slots point at.
-  std::vector<double> x_, y_, start_x_, start_y_;
+  std::vector<double> x_, y_;
   // Per contact slot and lane (slot s of lane w at s * lanes_ + w): its two robots, their starts,
   // and whether the lane's world has a contact there (1) or not (0).
   std::vector<int64_t> i_, j_;

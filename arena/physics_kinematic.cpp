@@ -324,10 +324,8 @@ void settle_batch(std::span<const SettleJob> jobs, SettleBatchScratch& scratch) 
     const SettleJob& job = jobs[with_contacts[n]];
     const KinematicEngine& k = *kinematic(job);
     const std::vector<RobotPose>& poses = *job.poses;
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      lanes.set_robot(first + i, poses[i].position, k.start_[i]);
-    }
-    lanes.set_contacts(n, k.contacts_, first);
+    for (std::size_t i = 0; i < poses.size(); ++i) lanes.set_robot(first + i, poses[i].position);
+    lanes.set_contacts(n, k.contacts_, k.start_, first);
     first += poses.size();
   }
   lanes.hold(kinematic(jobs[0])->contact_rules());
