@@ -152,6 +152,9 @@ try {
     el.dispatchEvent(new Event('input', {bubbles: true}));
   }, tick);
   const settle = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  // Waits for this file's error, not for the "Loading <file>…" shown while it is read.
+  const loadFailed = (file) => page.waitForFunction((f) => document.body.dataset.loaded === 'error' &&
+      document.getElementById('message').textContent.includes(f), file);
 
   await check('the trace loads from ?trace=URL', async () => {
     await page.goto(url);
@@ -247,12 +250,12 @@ try {
     const cut = path.join(outDir, 'viewer-test-truncated.jsonl');
     fs.writeFileSync(cut, lines.slice(0, 50).join('\n') + '\n');
     await page.setInputFiles('#file', cut);
-    await page.waitForSelector('body[data-loaded="error"]');
+    await loadFailed('viewer-test-truncated.jsonl');
     assert.match(await page.textContent('#message'), /viewer-test-truncated\.jsonl: truncated after line 50: no "end" record/);
     const bad = path.join(outDir, 'viewer-test-bad.jsonl');
     fs.writeFileSync(bad, [lines[0], '{"type":"sample","tick":"zero"}', ''].join('\n'));
     await page.setInputFiles('#file', bad);
-    await page.waitForFunction(() => document.getElementById('message').textContent.includes('bad'));
+    await loadFailed('viewer-test-bad.jsonl');
     assert.match(await page.textContent('#message'), /viewer-test-bad\.jsonl: line 2: "tick": expected an integer/);
   });
 
