@@ -49,13 +49,14 @@ class KinematicEngine final : public PhysicsEngine {
  private:
   // A whole step (the starts, the arcs and the walls in one pass), and the part of it after
   // the arcs, each compiled for every x86-64 level (a virtual function cannot be); both end in
-  // hold_or_relax (inlined into each).
+  // hold_or_relax (inlined into each), the contacts' cuts or pushes.
   void advance(std::vector<RobotPose>& poses, std::span<const WheelSpeeds> wheels,
                const NeighbourLists& near);
   void settle_contacts(std::vector<RobotPose>& poses, const NeighbourLists& near);
   void hold_or_relax(std::vector<RobotPose>& poses, const NeighbourLists& near);
-  // settle_batch's two halves of settle_contacts around the passes in lanes: the walls and this
-  // tick's contacts; then the positions the lanes cut, and the fallback where they cut any.
+  // The part after the arcs before the cuts: the walls and this tick's contacts. settle_contacts
+  // goes on to hold_or_relax; settle_batch cuts in lanes and then takes the positions they cut,
+  // with the fallback where they cut any.
   void find_contacts_after_arcs(std::vector<RobotPose>& poses, const NeighbourLists& near);
   void take_cut_positions(std::vector<RobotPose>& poses, const NeighbourLists& near,
                           const ContactLanes& lanes, std::size_t first, std::size_t lane);
@@ -69,6 +70,9 @@ class KinematicEngine final : public PhysicsEngine {
   // neighbours before this tick's motion, in which each robot moved at most one step, so every
   // contact is among them (within contact_reach_m).
   void find_contacts(const std::vector<RobotPose>& poses, const NeighbourLists& before) {
+    if (before.half_width() < reach_) {
+      throw std::logic_error("neighbour lists too short for contacts");
+    }
     const double contact2 = 4 * radius_ * radius_;
     contacts_.clear();
     for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -226,8 +230,6 @@ class KinematicEngine final : public PhysicsEngine {
 // Inlined into both callers, so that each of their x86-64 levels compiles it as its own.
 [[gnu::always_inline]] inline void KinematicEngine::hold_or_relax(std::vector<RobotPose>& poses,
                                                                   const NeighbourLists& near) {
-  if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
-  find_contacts(poses, near);
   if (rule_ == ContactRule::motor) {
     hold_contacts(poses, near);
     return;
@@ -252,19 +254,19 @@ FORAGE_MULTIVERSION void KinematicEngine::advance(std::vector<RobotPose>& poses,
     poses[i] = drive(poses[i], wheels[i], separation_, dt_);
     clamp_to_walls(poses[i].position);
   }
+  find_contacts(poses, near);
   hold_or_relax(poses, near);
 }
 
 FORAGE_MULTIVERSION void KinematicEngine::settle_contacts(std::vector<RobotPose>& poses,
                                                           const NeighbourLists& near) {
-  for (RobotPose& p : poses) clamp_to_walls(p.position);
+  find_contacts_after_arcs(poses, near);
   hold_or_relax(poses, near);
 }
 
 FORAGE_MULTIVERSION void KinematicEngine::find_contacts_after_arcs(std::vector<RobotPose>& poses,
                                                                    const NeighbourLists& near) {
   for (RobotPose& p : poses) clamp_to_walls(p.position);
-  if (near.half_width() < reach_) throw std::logic_error("neighbour lists too short for contacts");
   find_contacts(poses, near);
 }
 
