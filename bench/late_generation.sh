@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Times late generations of a NeatFA evolution at the paper's 10 trials a genome: a copy of
-# experiment 1's committed run at 6 robots (checkpointed at generation 120, trained with 3
-# trials) resumed for two generations. Evolved robots follow walls and have grown networks,
+# experiment 1's committed run at one swarm size (checkpointed at generation 120, trained with
+# 3 trials) resumed for two generations. Evolved robots follow walls and have grown networks,
 # so their robot-ticks cost what generation 0's (bench/mpi_scaling.sh) do not (docs/profile.md).
 # The copy's checkpoint gets the new configuration text, which a resume otherwise refuses.
-#   bench/late_generation.sh [THREADS]   (default 2; prints each generation's wall seconds)
+#   bench/late_generation.sh [THREADS] [ROBOTS]   (default 2 threads, 6 robots: any swarm size
+#   experiment 1 trained, 2-30; prints each generation's wall seconds)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 threads=${1:-2}
 bin=${FORAGE_BIN:-build/release/experiments/forage}
-run=results/experiment1/controllers/neatfa-semi-clustered-6
+run=results/experiment1/controllers/neatfa-semi-clustered-${2:-6}
+[[ -d $run ]] || { echo "late_generation.sh: no committed run $run" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp -r "$run" "$work/run"

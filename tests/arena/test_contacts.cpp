@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "arena/physics.hpp"
 #include "arena/world.hpp"
 #include "common/rng.hpp"
 #include "tests/test_helpers.hpp"
@@ -135,6 +136,39 @@ TEST(MotorContacts, NothingOverlapsInARandomCrowd) {
     differ = differ || one[i].position != twelve[i].position;
   }
   EXPECT_TRUE(differ) << "contact_passes changed nothing in a crowd";
+}
+
+// The fallback reverts robots to their starts until no pair overlaps, and a revert can land on a
+// robot that was far away after the arcs: its candidates must reach that pair. (A fallback that
+// checked only the pairs close after the arcs, enough while robots move no farther than their
+// wheels allow, would miss it: here robots are moved a metre.)
+TEST(MotorContacts, TheFallbackReachesAPairFarApartAfterTheArcs) {
+  const WorldConfig c;
+  const double contact = 2 * c.robot_radius_m;
+  // Robot 0 moved 1 m east and now overlaps robot 1, parked: neither moved toward the other, so
+  // no cut separates them and robot 0 goes back to its start. Robot 2 moved from far west to
+  // just east of that start, 0.84 m from robot 0 after the arcs: it overlaps robot 0 once
+  // reverted, and goes back too. Robots 3 and 4, far off, are one cut that makes the fallback run.
+  const std::vector<RobotPose> start{
+      RobotPose::at({0.0, 0.0}, 0.0), RobotPose::at({1.0, contact - 0.02}, 0.0),
+      RobotPose::at({-1.0, 0.0}, 0.0), RobotPose::at({3.0, 3.0}, 0.0),
+      RobotPose::at({3.0 + contact + 0.005, 3.0}, 0.0)};
+  std::vector<RobotPose> poses = start;
+  poses[0].position = {1.0, 0.0};
+  poses[2].position = {contact - 0.01, 0.0};
+  poses[3].position = {3.01, 3.0};
+  std::vector<Vec2> points;
+  for (const RobotPose& p : start) points.push_back(p.position);
+  NeighbourLists near;
+  near.build_by_pairs(GridGeometry(c.arena_half_m, 3.0), points, 1.5);
+  const auto engine = make_kinematic_engine(c);
+  engine->remember_starts(start);
+  engine->settle(poses, near);
+  EXPECT_EQ(poses[0].position, start[0].position);
+  EXPECT_EQ(poses[1].position, start[1].position);
+  EXPECT_EQ(poses[2].position, start[2].position) << "the revert did not reach robot 2";
+  EXPECT_NEAR(distance(poses[3].position, poses[4].position), contact, 1e-9);
+  EXPECT_EQ(poses[4].position, start[4].position);
 }
 
 TEST(ShoveContacts, TheFirstSpecsRuleStillPushes) {
