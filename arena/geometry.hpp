@@ -1,6 +1,8 @@
 #pragma once
 // Plain 2D vectors and angles. Positions in metres, angles in radians, x east, y north.
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include "common/portable_math.hpp"
 
@@ -21,6 +23,14 @@ struct Vec2 {
   constexpr double norm2() const { return x * x + y * y; }
   double norm() const { return std::sqrt(norm2()); }
 };
+
+// Equal bit for bit: unlike ==, tells -0.0 from 0.0 (later arithmetic can see the sign).
+inline bool same_bits(double a, double b) {
+  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b);
+}
+inline bool same_bits(Vec2 a, Vec2 b) {
+  return same_bits(a.x, b.x) && same_bits(a.y, b.y);
+}
 
 inline double distance(Vec2 a, Vec2 b) {
   return (a - b).norm();

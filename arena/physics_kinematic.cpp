@@ -6,9 +6,7 @@
 // split equally (the first SPEC's rule). Cost is linear in the number of robots: neighbours
 // come from a uniform grid.
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <stdexcept>
 #include <utility>
 
@@ -209,11 +207,6 @@ class KinematicEngine final : public PhysicsEngine {
   static Vec2 unit_or_x(Vec2 d) {
     const double n = std::sqrt(d.norm2());
     return n > 1e-12 ? (1.0 / n) * d : Vec2{1.0, 0.0};
-  }
-
-  static bool same_bits(Vec2 a, Vec2 b) {
-    return std::bit_cast<uint64_t>(a.x) == std::bit_cast<uint64_t>(b.x) &&
-           std::bit_cast<uint64_t>(a.y) == std::bit_cast<uint64_t>(b.y);
   }
 
   static constexpr double kSlop = 1e-9;  // an overlap below this is touching (rounding)

@@ -3,8 +3,6 @@
 // bit, at every SIMD level.
 #include <gtest/gtest.h>
 
-#include <bit>
-#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -70,11 +68,6 @@ NeighbourLists lists_at(const WorldConfig& c, const std::vector<RobotPose>& pose
   NeighbourLists near;
   near.build_by_pairs(GridGeometry(c.arena_half_m, 2 * half), points, half);
   return near;
-}
-
-bool same_bits(Vec2 a, Vec2 b) {
-  return std::bit_cast<uint64_t>(a.x) == std::bit_cast<uint64_t>(b.x) &&
-         std::bit_cast<uint64_t>(a.y) == std::bit_cast<uint64_t>(b.y);
 }
 
 // Worlds of crowds of 2 to 30, one with no contact, and the corner cases: each world settled by

@@ -2,7 +2,6 @@
 // lockstep batch stepped with them (step_batch) is the batch stepped world by world.
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -15,10 +14,6 @@
 
 namespace forage {
 namespace {
-
-bool same_bits(double a, double b) {
-  return std::bit_cast<uint64_t>(a) == std::bit_cast<uint64_t>(b);
-}
 
 void expect_same_pose(const RobotPose& want, const RobotPose& got, std::size_t i) {
   SCOPED_TRACE(::testing::Message() << "robot " << i);
